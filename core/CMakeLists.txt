@@ -1,0 +1,7 @@
+add_subdirectory(abi)
+add_subdirectory(sdk)
+add_subdirectory(nn)
+add_subdirectory(rl)
+add_subdirectory(db)
+add_subdirectory(plugin)
+add_subdirectory(run)

@@ -1,0 +1,1 @@
+# core/db: see docs/architecture.md

@@ -1,0 +1,1 @@
+# core/nn: see docs/architecture.md

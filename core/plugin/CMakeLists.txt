@@ -1,0 +1,1 @@
+# core/plugin: see docs/architecture.md

@@ -1,0 +1,1 @@
+# core/rl: see docs/architecture.md

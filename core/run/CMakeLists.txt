@@ -1,0 +1,1 @@
+# core/run: see docs/architecture.md

@@ -1,0 +1,58 @@
+// siglab SDK: what a component receives when it is created, and the host services it may call.
+#pragma once
+
+#include <siglab/sdk/types.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace siglab::sdk {
+
+// Everything a component's constructor gets. `config` is already validated against the
+// component's schema and has every default filled in, so `config.at("key")` is safe for every
+// key the schema declares.
+class Context {
+ public:
+  explicit Context(const siglab_create_args& args)
+      : host_(args.host), seed_(args.seed),
+        config_(nlohmann::json::parse(args.config_json ? args.config_json : "{}")) {
+    if (args.env_spec) env_spec_ = EnvSpec::from_view(*args.env_spec);
+  }
+
+  const nlohmann::json& config() const { return config_; }
+  uint64_t seed() const { return seed_; }
+  // The task's spec, for algorithms and generators. Throws for environments.
+  const EnvSpec& env_spec() const {
+    if (!env_spec_) throw Error(SIGLAB_E_BAD_STATE, "no env spec: this component is an environment");
+    return *env_spec_;
+  }
+  const siglab_host* host() const { return host_; }
+
+ private:
+  const siglab_host* host_;
+  uint64_t seed_;
+  nlohmann::json config_;
+  std::optional<EnvSpec> env_spec_;
+};
+
+// The host's services, bound once; cheap to copy. Safe to call with a NULL host (tests).
+class Host {
+ public:
+  Host() = default;
+  explicit Host(const siglab_host* host) : host_(host) {}
+
+  void log(int32_t level, const std::string& message) const {
+    if (host_ && host_->log) host_->log(host_->context, level, message.c_str());
+  }
+  // Scalars are averaged by the host over a log period; report every update.
+  void report(const char* key, double value) const {
+    if (host_ && host_->report_scalar) host_->report_scalar(host_->context, key, value);
+  }
+
+ private:
+  const siglab_host* host_ = nullptr;
+};
+
+}  // namespace siglab::sdk

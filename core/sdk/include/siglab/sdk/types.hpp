@@ -1,0 +1,121 @@
+// siglab SDK: C++ value types a plugin author works with instead of the C structs.
+#pragma once
+
+#include <siglab/abi/plugin.h>
+
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace siglab::sdk {
+
+// Throw this from plugin code to return a specific status; any other exception becomes
+// SIGLAB_E_INTERNAL. The SDK catches everything at the C boundary.
+class Error : public std::runtime_error {
+ public:
+  Error(siglab_status status, const std::string& message)
+      : std::runtime_error(message), status_(status) {}
+  siglab_status status() const noexcept { return status_; }
+
+ private:
+  siglab_status status_;
+};
+
+// The task description (siglab_env_spec with owned storage).
+struct EnvSpec {
+  uint32_t obs_dim = 0;
+  uint32_t act_dim = 0;
+  uint32_t horizon = 0;
+  std::vector<float> act_low, act_high;  // (act_dim) env units
+  std::vector<float> reward_levels;      // empty = continuous reward
+  std::vector<uint8_t> level_terminal;   // (levels) 1 if that level ends the episode
+  std::vector<uint8_t> level_success;    // (levels) 1 if that level is success
+  bool has_demonstrator = false;
+  double control_dt = 0.0;
+
+  // A C view whose pointers stay valid while this object lives.
+  siglab_env_spec view() const {
+    siglab_env_spec s{};
+    s.struct_size = sizeof(s);
+    s.obs_dim = obs_dim;
+    s.act_dim = act_dim;
+    s.horizon = horizon;
+    s.act_low = act_low.data();
+    s.act_high = act_high.data();
+    s.reward_level_count = static_cast<uint32_t>(reward_levels.size());
+    s.has_demonstrator = has_demonstrator ? 1u : 0u;
+    s.reward_levels = reward_levels.data();
+    s.level_terminal = level_terminal.data();
+    s.level_success = level_success.data();
+    s.control_dt = control_dt;
+    return s;
+  }
+
+  // Copies a C spec, reading only the fields its struct_size covers.
+  static EnvSpec from_view(const siglab_env_spec& s) {
+    EnvSpec e;
+    e.obs_dim = s.obs_dim;
+    e.act_dim = s.act_dim;
+    e.horizon = s.horizon;
+    if (s.act_low) e.act_low.assign(s.act_low, s.act_low + s.act_dim);
+    if (s.act_high) e.act_high.assign(s.act_high, s.act_high + s.act_dim);
+    const uint32_t levels = s.reward_level_count;
+    if (levels > 0 && s.reward_levels) e.reward_levels.assign(s.reward_levels, s.reward_levels + levels);
+    if (levels > 0 && s.level_terminal) e.level_terminal.assign(s.level_terminal, s.level_terminal + levels);
+    if (levels > 0 && s.level_success) e.level_success.assign(s.level_success, s.level_success + levels);
+    e.level_terminal.resize(e.reward_levels.size(), 0);
+    e.level_success.resize(e.reward_levels.size(), 0);
+    e.has_demonstrator = s.has_demonstrator != 0;
+    e.control_dt = s.control_dt;
+    return e;
+  }
+};
+
+struct StepResult {
+  float reward = 0.0f;
+  bool terminated = false;  // a true end: mask 0
+  bool truncated = false;   // horizon reached: mask stays 1
+  bool success = false;
+};
+
+struct AlgorithmInfo {
+  uint32_t batch_size = 256;
+  uint32_t seq_len = 1;
+  bool wants_demos = false;
+  uint32_t demo_batch_size = 0;
+  uint32_t pretrain_updates = 0;
+  bool mc_returns = false;
+};
+
+struct Advice {
+  uint32_t horizon = 0;
+  float sample_ratio = 0.0f;
+  bool switch_ready = false;
+  double model_loss = 0.0;
+  double loss_mean = 0.0;
+  double loss_std = 0.0;
+};
+
+// Copies `filled` into a caller struct whose first field is struct_size, writing no further than
+// the caller's struct_size says and keeping that field as the caller set it.
+template <class T>
+void write_sized(T* out, const T& filled) {
+  const uint32_t caller_size = out->struct_size;
+  const size_t n = caller_size < sizeof(T) ? caller_size : sizeof(T);
+  std::memcpy(static_cast<void*>(out), &filled, n);
+  out->struct_size = caller_size;
+}
+
+// Two-call idiom for opaque state: copies bytes when they fit, else reports the size needed.
+inline siglab_status write_state(const std::vector<uint8_t>& bytes, void* buffer, size_t capacity,
+                                 size_t* needed) {
+  if (needed) *needed = bytes.size();
+  if (buffer == nullptr || capacity < bytes.size()) return SIGLAB_E_BUFFER_TOO_SMALL;
+  if (!bytes.empty()) std::memcpy(buffer, bytes.data(), bytes.size());
+  return SIGLAB_OK;
+}
+
+}  // namespace siglab::sdk

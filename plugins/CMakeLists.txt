@@ -1,0 +1,2 @@
+add_subdirectory(envs/pendulum)
+add_subdirectory(algorithms/random)

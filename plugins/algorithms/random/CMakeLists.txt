@@ -1,0 +1,1 @@
+siglab_add_plugin(siglab_random SOURCES random_algorithm.cpp)

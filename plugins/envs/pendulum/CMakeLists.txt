@@ -1,0 +1,1 @@
+siglab_add_plugin(siglab_pendulum SOURCES pendulum.cpp)
