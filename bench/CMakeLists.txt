@@ -1,1 +1,6 @@
-
+# Benchmark programs: they print figures; nothing here asserts on time.
+foreach(dir nn algorithms envs db)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

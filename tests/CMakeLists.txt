@@ -1,1 +1,30 @@
+# Catch2 v2 tests, one executable per area, discovered into CTest. Labels: unit, plugin, e2e, slow.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+add_library(siglab_test_main STATIC test_main.cpp)
+target_link_libraries(siglab_test_main PUBLIC Catch2::Catch2)
+target_include_directories(siglab_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(siglab_test_main PUBLIC
+  SIGLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SIGLAB_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}"
+  SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
+
+# siglab_add_test(<name> SOURCES <files> [LINK <libs>] [LABELS <labels>] [TIMEOUT <s>])
+function(siglab_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE siglab_test_main ${T_LINK})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+# Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
+foreach(area unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode plugins e2e)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,1 +1,1 @@
-# core/nn: see docs/architecture.md
+# See DESIGN; nn core lands here (siglab_nn).
