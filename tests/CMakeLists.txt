@@ -8,8 +8,10 @@ target_include_directories(siglab_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_compile_definitions(siglab_test_main PUBLIC
   SIGLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SIGLAB_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}"
-  SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
+  SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}")
+if(TARGET siglab)
+  target_compile_definitions(siglab_test_main PUBLIC SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
+endif()
 
 # siglab_add_test(<name> SOURCES <files> [LINK <libs>] [LABELS <labels>] [TIMEOUT <s>])
 function(siglab_add_test name)
