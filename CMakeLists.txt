@@ -48,6 +48,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Threads REQUIRED)
 
 include(cmake/SiglabPlugin.cmake)
+include(cmake/EmbedText.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

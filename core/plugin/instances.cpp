@@ -1,0 +1,149 @@
+#include "plugin/instances.hpp"
+
+#include <cstring>
+#include <utility>
+
+namespace siglab::plugin {
+namespace {
+
+// Every kind's table begins with these five fields in this order (see siglab/abi/plugin.h), so the
+// shared plumbing reads them through one view.
+struct TableHead {
+  uint32_t struct_size;
+  uint32_t abi_version;
+  siglab_status (*create)(const siglab_create_args*, siglab_instance**);
+  void (*destroy)(siglab_instance*);
+  const char* (*last_error)(siglab_instance*);
+};
+
+const TableHead* head_of(const Component& c) { return static_cast<const TableHead*>(c.c->api); }
+
+}  // namespace
+
+Instance::Instance(const Component& component, const std::string& config_json, uint64_t seed,
+                   const siglab_host* host, const siglab_env_spec* env_spec)
+    : component_(component) {
+  char error[2048] = {0};
+  siglab_create_args args{};
+  args.struct_size = sizeof(args);
+  args.abi_version = SIGLAB_ABI_VERSION;
+  args.host = host;
+  args.config_json = config_json.c_str();
+  args.seed = seed;
+  args.env_spec = env_spec;
+  args.error = error;
+  args.error_capacity = sizeof error;
+  const siglab_status status = head_of(component_)->create(&args, &handle_);
+  if (status != SIGLAB_OK || handle_ == nullptr) {
+    handle_ = nullptr;
+    throw PluginError(label() + ": " + (error[0] ? error : "create failed with status " + std::to_string(status)));
+  }
+}
+
+Instance::Instance(Instance&& other) noexcept
+    : handle_(std::exchange(other.handle_, nullptr)), component_(other.component_) {}
+
+Instance::~Instance() {
+  if (handle_) head_of(component_)->destroy(handle_);
+}
+
+std::string Instance::label() const { return std::string(kind_name(component_.kind())) + " '" + component_.name() + "'"; }
+
+void Instance::check(siglab_status status, const char* call) const {
+  if (status == SIGLAB_OK) return;
+  const char* message = head_of(component_)->last_error(handle_);
+  throw PluginError(label() + ": " + call + ": " + (message && *message ? message : "failed") + " (status " +
+                    std::to_string(status) + ")");
+}
+
+// --- environments ---------------------------------------------------------------------------
+
+EnvInstance::EnvInstance(const Component& component, const std::string& config_json, uint64_t seed,
+                         const siglab_host* host)
+    : Instance(component, config_json, seed, host, nullptr) {
+  siglab_env_spec s{};
+  s.struct_size = sizeof(s);
+  check(api()->get_spec(handle_, &s), "get_spec");
+  spec_ = sdk::EnvSpec::from_view(s);
+  if (spec_.obs_dim == 0 || spec_.act_dim == 0 || spec_.horizon == 0)
+    throw PluginError(label() + ": spec has obs_dim, act_dim or horizon 0");
+  if (spec_.act_low.size() != spec_.act_dim || spec_.act_high.size() != spec_.act_dim)
+    throw PluginError(label() + ": spec lacks action bounds");
+}
+
+const siglab_env_api* EnvInstance::api() const { return static_cast<const siglab_env_api*>(component().c->api); }
+
+void EnvInstance::reset(uint64_t seed, float* obs) { check(api()->reset(handle_, seed, obs, spec_.obs_dim), "reset"); }
+
+siglab_step_result EnvInstance::step(const float* act, float* next_obs) {
+  siglab_step_result r{};
+  r.struct_size = sizeof(r);
+  check(api()->step(handle_, act, spec_.act_dim, next_obs, spec_.obs_dim, &r), "step");
+  return r;
+}
+
+void EnvInstance::demo_act(float* act) { check(api()->demo_act(handle_, act, spec_.act_dim), "demo_act"); }
+
+// --- algorithms -----------------------------------------------------------------------------
+
+namespace {
+// Algorithms and generators see actions in [-1,1]: the host rescales to the env's bounds. The
+// view only has to live through the create call, which copies it.
+const siglab_env_spec* normalised_spec(const sdk::EnvSpec& spec) {
+  static thread_local sdk::EnvSpec storage;
+  static thread_local siglab_env_spec view;
+  storage = spec;
+  storage.act_low.assign(spec.act_dim, -1.0f);
+  storage.act_high.assign(spec.act_dim, 1.0f);
+  view = storage.view();
+  return &view;
+}
+}  // namespace
+
+AlgorithmInstance::AlgorithmInstance(const Component& component, const std::string& config_json, uint64_t seed,
+                                     const siglab_host* host, const sdk::EnvSpec& spec)
+    : Instance(component, config_json, seed, host, normalised_spec(spec)), spec_(spec) {
+  info_.struct_size = sizeof(info_);
+  check(api()->get_info(handle_, &info_), "get_info");
+  if (info_.seq_len == 0) info_.seq_len = 1;
+}
+
+const siglab_algorithm_api* AlgorithmInstance::api() const {
+  return static_cast<const siglab_algorithm_api*>(component().c->api);
+}
+
+void AlgorithmInstance::act(const float* obs, uint32_t n, bool deterministic, float* act) {
+  check(api()->act(handle_, obs, n, spec_.obs_dim, deterministic ? 1 : 0, act, spec_.act_dim), "act");
+}
+
+void AlgorithmInstance::update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep) {
+  check(api()->update(handle_, &batch, demos, timestep), "update");
+}
+
+// --- generators -----------------------------------------------------------------------------
+
+GeneratorInstance::GeneratorInstance(const Component& component, const std::string& config_json, uint64_t seed,
+                                     const siglab_host* host, const sdk::EnvSpec& spec)
+    : Instance(component, config_json, seed, host, normalised_spec(spec)) {}
+
+const siglab_generator_api* GeneratorInstance::api() const {
+  return static_cast<const siglab_generator_api*>(component().c->api);
+}
+
+void GeneratorInstance::train(const siglab_sampler& real, int64_t timestep) {
+  check(api()->train(handle_, &real, timestep), "train");
+}
+
+siglab_advice GeneratorInstance::advise(int64_t timestep) {
+  siglab_advice a{};
+  a.struct_size = sizeof(a);
+  check(api()->advise(handle_, timestep, &a), "advise");
+  return a;
+}
+
+void GeneratorInstance::imagine(const siglab_sampler& starts, const siglab_policy& policy,
+                                const siglab_transition_sink& sink, int64_t timestep) {
+  check(api()->imagine(handle_, &starts, &policy, &sink, timestep), "imagine");
+}
+
+}  // namespace siglab::plugin

@@ -1,0 +1,78 @@
+// RAII handles over plugin instances, for the host. Each holds its library alive, destroys its
+// instance before the library can go, and turns error statuses into PluginError exceptions that
+// name the component and carry the plugin's own message.
+#pragma once
+
+#include "plugin/library.hpp"
+
+#include <siglab/sdk/types.hpp>
+
+#include <string>
+
+namespace siglab::plugin {
+
+// Shared plumbing of the three kinds: create through the table, destroy, error text.
+class Instance {
+ public:
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+  Instance(Instance&& other) noexcept;
+  ~Instance();
+
+  const Component& component() const { return component_; }
+  std::string label() const;  // "algorithm 'sac'"
+
+ protected:
+  // Creates the instance; throws PluginError("algorithm 'sac': <the plugin's reason>").
+  Instance(const Component& component, const std::string& config_json, uint64_t seed,
+           const siglab_host* host, const siglab_env_spec* env_spec);
+  // Throws PluginError with the plugin's last_error when status is not OK.
+  void check(siglab_status status, const char* call) const;
+  siglab_instance* handle_ = nullptr;
+
+ private:
+  Component component_;
+};
+
+class EnvInstance : public Instance {
+ public:
+  EnvInstance(const Component& component, const std::string& config_json, uint64_t seed,
+              const siglab_host* host);
+  const sdk::EnvSpec& spec() const { return spec_; }
+  void reset(uint64_t seed, float* obs);
+  siglab_step_result step(const float* act, float* next_obs);
+  void demo_act(float* act);
+
+ private:
+  const siglab_env_api* api() const;
+  sdk::EnvSpec spec_;
+};
+
+class AlgorithmInstance : public Instance {
+ public:
+  AlgorithmInstance(const Component& component, const std::string& config_json, uint64_t seed,
+                    const siglab_host* host, const sdk::EnvSpec& spec);
+  const siglab_algorithm_info& info() const { return info_; }
+  void act(const float* obs, uint32_t n, bool deterministic, float* act);
+  void update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep);
+
+ private:
+  const siglab_algorithm_api* api() const;
+  sdk::EnvSpec spec_;
+  siglab_algorithm_info info_{};
+};
+
+class GeneratorInstance : public Instance {
+ public:
+  GeneratorInstance(const Component& component, const std::string& config_json, uint64_t seed,
+                    const siglab_host* host, const sdk::EnvSpec& spec);
+  void train(const siglab_sampler& real, int64_t timestep);
+  siglab_advice advise(int64_t timestep);
+  void imagine(const siglab_sampler& starts, const siglab_policy& policy, const siglab_transition_sink& sink,
+               int64_t timestep);
+
+ private:
+  const siglab_generator_api* api() const;
+};
+
+}  // namespace siglab::plugin

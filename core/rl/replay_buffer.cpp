@@ -1,0 +1,167 @@
+#include "rl/replay_buffer.hpp"
+
+#include "rl/mc_returns.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace siglab::rl {
+
+void BatchStorage::resize(uint32_t n, uint32_t seq_len, uint32_t obs_dim, uint32_t act_dim) {
+  n_ = n;
+  seq_len_ = seq_len;
+  obs_dim_ = obs_dim;
+  act_dim_ = act_dim;
+  const size_t rows = size_t(n) * seq_len;
+  obs.resize(rows * obs_dim);
+  next_obs.resize(rows * obs_dim);
+  act.resize(rows * act_dim);
+  reward.resize(rows);
+  mask.resize(rows);
+  mc_return.resize(rows);
+  is_demo.resize(rows);
+  is_imagined.resize(rows);
+  valid.resize(rows);
+}
+
+siglab_batch BatchStorage::view() const {
+  siglab_batch b{};
+  b.struct_size = sizeof(b);
+  b.n = n_;
+  b.seq_len = seq_len_;
+  b.obs_dim = obs_dim_;
+  b.act_dim = act_dim_;
+  b.obs = obs.data();
+  b.act = act.data();
+  b.reward = reward.data();
+  b.next_obs = next_obs.data();
+  b.mask = mask.data();
+  b.mc_return = mc_return.data();
+  b.is_demo = is_demo.data();
+  b.is_imagined = is_imagined.data();
+  b.valid = valid.data();
+  return b;
+}
+
+ReplayBuffer::ReplayBuffer(uint32_t obs_dim, uint32_t act_dim, size_t capacity)
+    : obs_dim_(obs_dim), act_dim_(act_dim), capacity_(capacity) {
+  if (capacity == 0) throw std::invalid_argument("replay buffer capacity must be > 0");
+  obs_.resize(capacity * obs_dim);
+  next_obs_.resize(capacity * obs_dim);
+  act_.resize(capacity * act_dim);
+  reward_.resize(capacity);
+  mask_.resize(capacity);
+  mc_return_.resize(capacity, std::numeric_limits<float>::quiet_NaN());
+  is_demo_.resize(capacity);
+  is_imagined_.resize(capacity);
+  episode_.resize(capacity, 0);
+}
+
+void ReplayBuffer::add(const float* obs, const float* act, float reward, const float* next_obs, float mask,
+                       bool demo, bool imagined) {
+  if (protected_ == capacity_) throw std::runtime_error("replay buffer: every slot holds protected demonstrations");
+  const size_t s = head_;
+  std::memcpy(&obs_[s * obs_dim_], obs, obs_dim_ * sizeof(float));
+  std::memcpy(&next_obs_[s * obs_dim_], next_obs, obs_dim_ * sizeof(float));
+  std::memcpy(&act_[s * act_dim_], act, act_dim_ * sizeof(float));
+  reward_[s] = reward;
+  mask_[s] = mask;
+  mc_return_[s] = std::numeric_limits<float>::quiet_NaN();
+  is_demo_[s] = demo;
+  is_imagined_[s] = imagined;
+  episode_[s] = episode_counter_;
+  open_episode_.push_back(s);
+  if (demo) demo_slots_.push_back(s);
+  head_ = next_slot(s);
+  size_ = std::min(size_ + 1, capacity_);
+}
+
+void ReplayBuffer::end_episode(bool terminal, double mc_gamma) {
+  if (mc_gamma >= 0.0 && !open_episode_.empty()) {
+    // Slots overwritten while the episode was still open hold another episode now: skip them.
+    std::vector<float> r, m, g(open_episode_.size());
+    r.reserve(open_episode_.size());
+    m.reserve(open_episode_.size());
+    for (size_t s : open_episode_) {
+      r.push_back(reward_[s]);
+      m.push_back(mask_[s]);
+    }
+    mc_returns(r.data(), m.data(), r.size(), terminal, mc_gamma, g.data());
+    for (size_t i = 0; i < open_episode_.size(); ++i)
+      if (episode_[open_episode_[i]] == episode_counter_) mc_return_[open_episode_[i]] = g[i];
+  }
+  open_episode_.clear();
+  ++episode_counter_;
+}
+
+void ReplayBuffer::protect_stored() {
+  if (size_ == capacity_ && protected_ == 0 && head_ != 0)
+    throw std::logic_error("replay buffer: protect_stored after the ring wrapped");
+  protected_ = size_;
+  head_ = protected_ == capacity_ ? protected_ : size_;
+}
+
+size_t ReplayBuffer::next_slot(size_t slot) const { return slot + 1 < capacity_ ? slot + 1 : protected_; }
+
+size_t ReplayBuffer::slot_of_age(size_t age) const {
+  if (age < protected_) return age;
+  const size_t ring = capacity_ - protected_;
+  const size_t ring_size = size_ - protected_;
+  // Oldest ring slot: head_ once the ring is full, else the ring's start.
+  const size_t oldest = ring_size == ring ? head_ : protected_;
+  return protected_ + (oldest - protected_ + (age - protected_)) % ring;
+}
+
+void ReplayBuffer::copy_row(size_t slot, BatchStorage& out, uint32_t row, bool valid) const {
+  float* o = &out.obs[size_t(row) * obs_dim_];
+  float* no = &out.next_obs[size_t(row) * obs_dim_];
+  float* a = &out.act[size_t(row) * act_dim_];
+  if (!valid) {
+    std::fill(o, o + obs_dim_, 0.0f);
+    std::fill(no, no + obs_dim_, 0.0f);
+    std::fill(a, a + act_dim_, 0.0f);
+    out.reward[row] = 0.0f;
+    out.mask[row] = 0.0f;
+    out.mc_return[row] = std::numeric_limits<float>::quiet_NaN();
+    out.is_demo[row] = out.is_imagined[row] = out.valid[row] = 0;
+    return;
+  }
+  std::memcpy(o, &obs_[slot * obs_dim_], obs_dim_ * sizeof(float));
+  std::memcpy(no, &next_obs_[slot * obs_dim_], obs_dim_ * sizeof(float));
+  std::memcpy(a, &act_[slot * act_dim_], act_dim_ * sizeof(float));
+  out.reward[row] = reward_[slot];
+  out.mask[row] = mask_[slot];
+  out.mc_return[row] = mc_return_[slot];
+  out.is_demo[row] = is_demo_[slot];
+  out.is_imagined[row] = is_imagined_[slot];
+  out.valid[row] = 1;
+}
+
+void ReplayBuffer::sample_into(sdk::Rng& rng, uint32_t n, uint32_t seq_len, BatchStorage& out, uint32_t first) const {
+  if (size_ == 0) throw std::logic_error("replay buffer: sample from an empty buffer");
+  for (uint32_t i = 0; i < n; ++i) {
+    size_t slot = slot_of_age(rng.below(size_));
+    const uint32_t episode = episode_[slot];
+    const uint32_t base = (first + i) * seq_len;
+    bool alive = true;
+    for (uint32_t j = 0; j < seq_len; ++j) {
+      // A window ends at a terminal, at another episode, or at the newest stored step.
+      if (j > 0) {
+        alive = alive && mask_[slot] != 0.0f && next_slot(slot) != head_;
+        slot = next_slot(slot);
+        alive = alive && episode_[slot] == episode;
+      }
+      copy_row(slot, out, base + j, alive);
+    }
+  }
+}
+
+void ReplayBuffer::sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const {
+  if (demo_slots_.empty()) throw std::logic_error("replay buffer: no demonstrations to sample");
+  for (uint32_t i = 0; i < n; ++i) copy_row(demo_slots_[rng.below(demo_slots_.size())], out, first + i, true);
+}
+
+}  // namespace siglab::rl

@@ -1,0 +1,73 @@
+// The host's replay buffer: struct-of-arrays float storage, a FIFO ring after a protected prefix
+// (demonstrations are never evicted), Monte Carlo returns filled in when an episode ends, and
+// sampling of single transitions or of windows of consecutive steps of one trajectory.
+#pragma once
+
+#include <siglab/abi/batch.h>
+#include <siglab/sdk/random.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace siglab::rl {
+
+// Host-owned arrays behind a siglab_batch; resized once, reused for every batch.
+class BatchStorage {
+ public:
+  void resize(uint32_t n, uint32_t seq_len, uint32_t obs_dim, uint32_t act_dim);
+  siglab_batch view() const;
+  uint32_t rows() const { return n_ * seq_len_; }
+
+  std::vector<float> obs, act, reward, next_obs, mask, mc_return;
+  std::vector<uint8_t> is_demo, is_imagined, valid;
+
+ private:
+  uint32_t n_ = 0, seq_len_ = 1, obs_dim_ = 0, act_dim_ = 0;
+};
+
+class ReplayBuffer {
+ public:
+  ReplayBuffer(uint32_t obs_dim, uint32_t act_dim, size_t capacity);
+
+  // Appends one step of the episode in progress (time order). act is normalised to [-1,1].
+  void add(const float* obs, const float* act, float reward, const float* next_obs, float mask, bool demo,
+           bool imagined);
+  // Closes the episode in progress. With mc_gamma >= 0 its Monte Carlo returns are filled in
+  // (terminal: whether its last step was a true end); otherwise they stay NaN (imagined data).
+  void end_episode(bool terminal, double mc_gamma);
+  // Everything stored so far stays for good; the ring continues after it. Call once, before any
+  // eviction (the trainer does it right after collecting demonstrations).
+  void protect_stored();
+
+  size_t size() const { return size_; }
+  size_t capacity() const { return capacity_; }
+  size_t demo_count() const { return demo_slots_.size(); }
+  uint32_t obs_dim() const { return obs_dim_; }
+  uint32_t act_dim() const { return act_dim_; }
+
+  // Fills rows [first, first + n) of out (already resized) with n uniform samples of seq_len steps.
+  // Requires size() > 0.
+  void sample_into(sdk::Rng& rng, uint32_t n, uint32_t seq_len, BatchStorage& out, uint32_t first) const;
+  // Uniform samples among demonstration transitions only (seq_len 1). Requires demo_count() > 0.
+  void sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const;
+
+ private:
+  size_t slot_of_age(size_t age) const;  // 0 = oldest stored
+  size_t next_slot(size_t slot) const;
+  void copy_row(size_t slot, BatchStorage& out, uint32_t row, bool valid) const;
+
+  uint32_t obs_dim_, act_dim_;
+  size_t capacity_;
+  size_t protected_ = 0;  // slots [0, protected_) are permanent
+  size_t head_ = 0;       // next slot to write
+  size_t size_ = 0;
+  uint32_t episode_counter_ = 1;
+  std::vector<float> obs_, act_, reward_, next_obs_, mask_, mc_return_;
+  std::vector<uint8_t> is_demo_, is_imagined_;
+  std::vector<uint32_t> episode_;       // which episode each slot holds (0 = empty)
+  std::vector<size_t> open_episode_;    // slots of the episode in progress
+  std::vector<size_t> demo_slots_;
+};
+
+}  // namespace siglab::rl

@@ -1,0 +1,97 @@
+#include "run/run_config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace siglab {
+extern const char* const kRunConfigSchema;  // schemas/run-config.schema.json, embedded at build time
+}
+
+namespace siglab::run {
+
+using nlohmann::json;
+
+const json& run_config_schema() {
+  static const json schema = json::parse(kRunConfigSchema);
+  return schema;
+}
+
+json load_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    throw ConfigError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+void apply_override(json& config, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set " + assignment + ": expected key=value, e.g. trainer.total_timesteps=2000");
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  json value = json::accept(text) ? json::parse(text) : json(text);
+  json* node = &config;
+  std::stringstream parts(key);
+  std::string part, walked;
+  std::getline(parts, part, '.');
+  while (true) {
+    walked += (walked.empty() ? "" : ".") + part;
+    if (part.empty()) throw ConfigError("--set " + assignment + ": empty key segment");
+    if (!node->is_object()) throw ConfigError("--set " + assignment + ": " + walked + " is not inside an object");
+    std::string next;
+    if (!std::getline(parts, next, '.')) {
+      (*node)[part] = value;
+      return;
+    }
+    json& child = (*node)[part];
+    if (child.is_null()) child = json::object();
+    node = &child;
+    part = next;
+  }
+}
+
+RunConfig resolve_run_config(const json& raw) {
+  RunConfig c;
+  c.resolved = validate(run_config_schema(), raw, "");
+  const json& r = c.resolved;
+  c.experiment = r.at("experiment").get<std::string>();
+  c.seed = r.at("seed").get<uint64_t>();
+  c.env = {r.at("env").at("name").get<std::string>(), r.at("env").at("config")};
+  c.algorithm = {r.at("algorithm").at("name").get<std::string>(), r.at("algorithm").at("config")};
+  if (!r.at("generator").is_null())
+    c.generator = ComponentChoice{r["generator"].at("name").get<std::string>(), r["generator"].at("config")};
+  const json& t = r.at("trainer");
+  TrainerConfig& tc = c.trainer;
+  tc.total_timesteps = t.at("total_timesteps").get<int64_t>();
+  tc.random_steps = t.at("random_steps").get<int64_t>();
+  tc.learning_starts = t.at("learning_starts").get<int64_t>();
+  tc.gamma = t.at("gamma").get<double>();
+  tc.replay_capacity = t.at("replay_capacity").get<int64_t>();
+  tc.imagined_capacity = t.at("imagined_capacity").get<int64_t>();
+  tc.demo_episodes = t.at("demo_episodes").get<int64_t>();
+  tc.eval_every = t.at("eval_every").get<int64_t>();
+  tc.eval_episodes = t.at("eval_episodes").get<int64_t>();
+  tc.log_every = t.at("log_every").get<int64_t>();
+  const json& s = t.at("schedule");
+  tc.schedule = {s.at("mode").get<std::string>(), s.at("switch_at").get<int64_t>(), s.at("f_less").get<double>()};
+  if (tc.schedule.mode == "adaptive" && !c.generator)
+    throw ConfigError("trainer.schedule.mode: 'adaptive' follows the generator's switch, but no generator is set");
+  if (tc.schedule.mode == "fixed" && tc.schedule.switch_at <= 0)
+    throw ConfigError("trainer.schedule.switch_at: mode 'fixed' needs switch_at > 0");
+  return c;
+}
+
+void resolve_component_config(RunConfig& config, const std::string& role, const json& schema) {
+  ComponentChoice* choice = role == "env" ? &config.env : role == "algorithm" ? &config.algorithm
+                                                                              : config.generator ? &*config.generator : nullptr;
+  if (!choice) return;
+  choice->config = validate(schema, choice->config, role + ".config");
+  config.resolved[role]["config"] = choice->config;
+}
+
+}  // namespace siglab::run

@@ -1,0 +1,71 @@
+#include "run/session.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace siglab::run {
+
+using nlohmann::json;
+
+void Session::log_cb(void*, int32_t level, const char* message) {
+  static const char* names[] = {"debug", "info", "warning", "error"};
+  if (level < SIGLAB_LOG_INFO) return;
+  std::fprintf(stderr, "siglab: plugin %s: %s\n", names[level > 3 ? 3 : level], message ? message : "");
+}
+
+void Session::report_cb(void* ctx, const char* key, double value) {
+  if (key) static_cast<Session*>(ctx)->metrics_.add(key, value);
+}
+
+Session::Session(RunConfig config, const plugin::Registry& registry) : config_(std::move(config)) {
+  const auto& env_c = registry.find(SIGLAB_KIND_ENV, config_.env.name);
+  const auto& algo_c = registry.find(SIGLAB_KIND_ALGORITHM, config_.algorithm.name);
+  const plugin::Component* gen_c =
+      config_.generator ? &registry.find(SIGLAB_KIND_GENERATOR, config_.generator->name) : nullptr;
+
+  auto parse_schema = [](const plugin::Component& c) { return json::parse(c.schema()); };
+  resolve_component_config(config_, "env", parse_schema(env_c));
+  resolve_component_config(config_, "algorithm", parse_schema(algo_c));
+  if (gen_c) resolve_component_config(config_, "generator", parse_schema(*gen_c));
+
+  host_.struct_size = sizeof(host_);
+  host_.abi_version = SIGLAB_ABI_VERSION;
+  host_.context = this;
+  host_.log = &log_cb;
+  host_.report_scalar = &report_cb;
+  host_.get_extension = nullptr;
+
+  const RunSeeds seeds = RunSeeds::derive(config_.seed);
+  env_.emplace(env_c, config_.env.config.dump(), seeds.env, &host_);
+  eval_env_.emplace(env_c, config_.env.config.dump(), seeds.eval_env, &host_);
+  algorithm_.emplace(algo_c, config_.algorithm.config.dump(), seeds.algorithm, &host_, env_->spec());
+  if (gen_c) generator_.emplace(*gen_c, config_.generator->config.dump(), seeds.generator, &host_, env_->spec());
+
+  if (algorithm_->info().wants_demos && !env_->spec().has_demonstrator)
+    throw ConfigError("algorithm '" + config_.algorithm.name + "' wants demonstrations, but env '" +
+                      config_.env.name + "' has no scripted demonstrator");
+  if (algorithm_->info().wants_demos && config_.trainer.demo_episodes == 0)
+    throw ConfigError("trainer.demo_episodes: algorithm '" + config_.algorithm.name +
+                      "' wants demonstrations; set at least 1");
+}
+
+RunParts Session::parts() { return RunParts{*env_, *eval_env_, *algorithm_, generator_ ? &*generator_ : nullptr}; }
+
+std::string Session::plugins_json() const {
+  json list = json::array();
+  auto add = [&](const plugin::Instance& i) {
+    const auto& c = i.component();
+    const auto& d = c.library->descriptor();
+    list.push_back({{"kind", plugin::kind_name(c.kind())}, {"name", c.name()}, {"version", c.version()},
+                    {"library", d.library_name ? d.library_name : ""},
+                    {"library_version", d.library_version ? d.library_version : ""},
+                    {"file", c.library->path()}, {"sha256", c.library->sha256()}});
+  };
+  add(*env_);
+  add(*algorithm_);
+  if (generator_) add(*generator_);
+  return list.dump();
+}
+
+}  // namespace siglab::run

@@ -1,0 +1,43 @@
+// Everything a run needs before its first database row: the config resolved against the plugins'
+// schemas and every plugin instance created. Any problem here is the user's config or a plugin
+// refusing it; it surfaces as ConfigError or PluginError before the database is touched.
+#pragma once
+
+#include "plugin/instances.hpp"
+#include "plugin/registry.hpp"
+#include "run/metrics.hpp"
+#include "run/run_config.hpp"
+#include "run/trainer.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace siglab::run {
+
+class Session {
+ public:
+  Session(RunConfig config, const plugin::Registry& registry);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  const RunConfig& config() const { return config_; }
+  RunParts parts();
+  MetricAccumulator& metrics() { return metrics_; }
+  // [{"kind","name","version","library","library_version","file","sha256"}, ...] for the runs row.
+  std::string plugins_json() const;
+
+ private:
+  static void log_cb(void* ctx, int32_t level, const char* message);
+  static void report_cb(void* ctx, const char* key, double value);
+
+  RunConfig config_;
+  MetricAccumulator metrics_;
+  siglab_host host_{};
+  // Declared last: destroyed first, before the services they point to.
+  std::optional<plugin::EnvInstance> env_, eval_env_;
+  std::optional<plugin::AlgorithmInstance> algorithm_;
+  std::optional<plugin::GeneratorInstance> generator_;
+};
+
+}  // namespace siglab::run

@@ -1,0 +1,57 @@
+// The trainer: the paper's Algorithm 1 over plugin instances. It owns the replay buffers, the
+// interaction schedule and evaluation; it writes every row through the run's RunWriter.
+#pragma once
+
+#include "db/experiment_db.hpp"
+#include "plugin/instances.hpp"
+#include "run/metrics.hpp"
+#include "run/run_config.hpp"
+
+#include <atomic>
+#include <functional>
+#include <optional>
+
+namespace siglab::run {
+
+// The plugin instances one run uses. The env and eval_env are two instances of the same task.
+struct RunParts {
+  plugin::EnvInstance& env;
+  plugin::EnvInstance& eval_env;
+  plugin::AlgorithmInstance& algorithm;
+  plugin::GeneratorInstance* generator;  // NULL: no generator
+};
+
+struct Progress {
+  int64_t timestep = 0, total_timesteps = 0, env_steps = 0;
+  std::optional<double> eval_return, eval_success;  // of the last evaluation
+  double seconds = 0.0;                             // wall time since the loop started
+};
+
+struct Summary {
+  int64_t timesteps = 0, env_steps = 0;
+  int64_t switched_at = -1;  // -1: never switched
+  std::optional<double> eval_return, eval_success;
+  bool interrupted = false;
+};
+
+// Seeds of a run's parts, all derived from the run seed so that one number reproduces a run.
+struct RunSeeds {
+  uint64_t env, eval_env, algorithm, generator, trainer;
+  static RunSeeds derive(uint64_t run_seed);
+};
+
+class Trainer {
+ public:
+  // metrics: the accumulator the plugins' host services report into (shared with them).
+  // stop: set by a signal handler; the loop ends at the next timestep as interrupted.
+  Trainer(const RunConfig& config, RunParts parts, db::RunWriter& writer, MetricAccumulator& metrics,
+          const std::atomic<bool>* stop, std::function<void(const Progress&)> on_progress);
+  ~Trainer();
+  Summary run();
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace siglab::run
