@@ -2,13 +2,15 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_library(siglab_test_main STATIC test_main.cpp)
+add_library(siglab_test_main STATIC test_main.cpp support/process.cpp)
 target_link_libraries(siglab_test_main PUBLIC Catch2::Catch2)
 target_include_directories(siglab_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(siglab_test_main PUBLIC
   SIGLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SIGLAB_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}")
+  SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}"
+  SIGLAB_TEST_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+target_link_libraries(siglab_test_main PUBLIC SQLite::SQLite3)
 if(TARGET siglab)
   target_compile_definitions(siglab_test_main PUBLIC SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
 endif()
@@ -25,6 +27,7 @@ function(siglab_add_test name)
 endfunction()
 
 # Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
+add_subdirectory(fixtures)
 foreach(area unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode plugins e2e)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

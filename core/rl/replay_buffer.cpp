@@ -104,6 +104,12 @@ void ReplayBuffer::protect_stored() {
   head_ = protected_ == capacity_ ? protected_ : size_;
 }
 
+size_t ReplayBuffer::bytes_allocated() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(obs_) + bytes(act_) + bytes(reward_) + bytes(next_obs_) + bytes(mask_) + bytes(mc_return_) +
+         bytes(is_demo_) + bytes(is_imagined_) + bytes(episode_);
+}
+
 size_t ReplayBuffer::next_slot(size_t slot) const { return slot + 1 < capacity_ ? slot + 1 : protected_; }
 
 size_t ReplayBuffer::slot_of_age(size_t age) const {

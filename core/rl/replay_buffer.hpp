@@ -45,6 +45,8 @@ class ReplayBuffer {
   size_t demo_count() const { return demo_slots_.size(); }
   uint32_t obs_dim() const { return obs_dim_; }
   uint32_t act_dim() const { return act_dim_; }
+  // Bytes held by the per-slot arrays (what a 1M buffer really costs).
+  size_t bytes_allocated() const;
 
   // Fills rows [first, first + n) of out (already resized) with n uniform samples of seq_len steps.
   // Requires size() > 0.

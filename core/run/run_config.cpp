@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace siglab {
 extern const char* const kRunConfigSchema;  // schemas/run-config.schema.json, embedded at build time
@@ -38,21 +39,20 @@ void apply_override(json& config, const std::string& assignment) {
   json* node = &config;
   std::stringstream parts(key);
   std::string part, walked;
-  std::getline(parts, part, '.');
-  while (true) {
-    walked += (walked.empty() ? "" : ".") + part;
+  std::vector<std::string> path;
+  while (std::getline(parts, part, '.')) {
     if (part.empty()) throw ConfigError("--set " + assignment + ": empty key segment");
-    if (!node->is_object()) throw ConfigError("--set " + assignment + ": " + walked + " is not inside an object");
-    std::string next;
-    if (!std::getline(parts, next, '.')) {
-      (*node)[part] = value;
-      return;
-    }
-    json& child = (*node)[part];
-    if (child.is_null()) child = json::object();
-    node = &child;
-    part = next;
+    path.push_back(part);
   }
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    walked += (walked.empty() ? "" : ".") + path[i];
+    json& child = (*node)[path[i]];
+    if (child.is_null()) child = json::object();
+    if (!child.is_object())
+      throw ConfigError("--set " + assignment + ": " + walked + " is a " + child.type_name() + ", not an object");
+    node = &child;
+  }
+  (*node)[path.back()] = value;
 }
 
 RunConfig resolve_run_config(const json& raw) {

@@ -1,0 +1,45 @@
+// Test helper: runs a query on a database file and returns the rows as strings ("NULL" for NULL).
+#pragma once
+
+#include <sqlite3.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace siglab::test {
+
+using Rows = std::vector<std::vector<std::string>>;
+
+inline Rows query(const std::string& db_path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    throw std::runtime_error(db_path + ": cannot open");
+  }
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {
+    std::string message = sqlite3_errmsg(db);
+    sqlite3_close(db);
+    throw std::runtime_error(db_path + ": " + message + " in: " + sql);
+  }
+  Rows rows;
+  while (sqlite3_step(stmt) == SQLITE_ROW) {
+    auto& row = rows.emplace_back();
+    for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
+      const auto* text = sqlite3_column_text(stmt, c);
+      row.emplace_back(text ? reinterpret_cast<const char*>(text) : "NULL");
+    }
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return rows;
+}
+
+inline std::string query_one(const std::string& db_path, const std::string& sql) {
+  const Rows rows = query(db_path, sql);
+  if (rows.empty() || rows[0].empty()) throw std::runtime_error("no row for: " + sql);
+  return rows[0][0];
+}
+
+}  // namespace siglab::test

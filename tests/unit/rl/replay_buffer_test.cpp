@@ -1,0 +1,111 @@
+// The replay buffer: FIFO after protected demos, MC returns per episode, windows that stop at
+// terminals and episode boundaries, and memory close to what its floats cost.
+#include <catch2/catch.hpp>
+
+#include "rl/replay_buffer.hpp"
+
+#include <cmath>
+#include <set>
+
+using siglab::rl::BatchStorage;
+using siglab::rl::ReplayBuffer;
+
+namespace {
+// Adds an episode whose obs/next_obs/rewards encode (episode, step) so samples can be traced.
+void add_episode(ReplayBuffer& b, int episode, int length, bool terminal, bool demo = false) {
+  for (int s = 0; s < length; ++s) {
+    const float o = float(episode * 100 + s), no = o + 1, a = 0.5f;
+    const bool last = s == length - 1;
+    b.add(&o, &a, float(-1), &no, last && terminal ? 0.0f : 1.0f, demo, false);
+  }
+  b.end_episode(terminal, 0.9);
+}
+}  // namespace
+
+TEST_CASE("MC returns are filled when an episode ends and only then", "[replay]") {
+  ReplayBuffer b(1, 1, 10);
+  const float o = 0, a = 0;
+  b.add(&o, &a, -1, &o, 1, false, false);
+  BatchStorage s;
+  s.resize(1, 1, 1, 1);
+  siglab::sdk::Rng rng(1);
+  b.sample_into(rng, 1, 1, s, 0);
+  CHECK(std::isnan(s.mc_return[0]));  // the episode is still open
+  b.add(&o, &a, 0, &o, 0, false, false);
+  b.end_episode(true, 0.9);
+  std::set<float> seen;
+  for (int i = 0; i < 50; ++i) {
+    b.sample_into(rng, 1, 1, s, 0);
+    seen.insert(s.mc_return[0]);
+  }
+  CHECK(seen == std::set<float>{-1.0f, 0.0f});
+}
+
+TEST_CASE("the ring evicts the oldest online data and never the protected demos", "[replay]") {
+  ReplayBuffer b(1, 1, 10);
+  add_episode(b, 1, 3, true, /*demo=*/true);
+  b.protect_stored();
+  for (int e = 2; e < 20; ++e) add_episode(b, e, 3, true);
+  CHECK(b.size() == 10);
+  CHECK(b.demo_count() == 3);
+  BatchStorage s;
+  s.resize(400, 1, 1, 1);
+  siglab::sdk::Rng rng(2);
+  b.sample_into(rng, 400, 1, s, 0);
+  std::set<int> episodes;
+  int demos = 0;
+  for (int i = 0; i < 400; ++i) {
+    episodes.insert(int(s.obs[i]) / 100);
+    demos += s.is_demo[i];
+  }
+  CHECK(episodes.count(1) == 1);  // the demo episode survived 18 episodes of eviction
+  CHECK(*std::next(episodes.begin()) >= 17);  // of the online data only the newest 7 transitions remain
+  CHECK(demos > 0);
+  s.resize(50, 1, 1, 1);
+  b.sample_demos_into(rng, 50, s, 0);
+  for (int i = 0; i < 50; ++i) CHECK(s.is_demo[i] == 1);
+}
+
+TEST_CASE("windows of consecutive steps stop at a terminal and never cross episodes", "[replay]") {
+  ReplayBuffer b(1, 1, 100);
+  add_episode(b, 1, 4, true);
+  add_episode(b, 2, 6, false);
+  BatchStorage s;
+  const uint32_t n = 300, L = 5;
+  s.resize(n, L, 1, 1);
+  siglab::sdk::Rng rng(3);
+  b.sample_into(rng, n, L, s, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    const int first = int(s.obs[i * L]);
+    const int episode = first / 100;
+    for (uint32_t j = 0; j < L; ++j) {
+      const size_t row = i * L + j;
+      const bool exists = (first % 100) + int(j) < (episode == 1 ? 4 : 6);
+      REQUIRE(s.valid[row] == (exists ? 1 : 0));
+      if (exists) REQUIRE(int(s.obs[row]) == first + int(j));
+    }
+  }
+}
+
+TEST_CASE("a window stops at the newest stored step", "[replay]") {
+  ReplayBuffer b(1, 1, 100);
+  const float o = 5, a = 0;
+  b.add(&o, &a, -1, &o, 1, false, false);  // one step of an open episode
+  BatchStorage s;
+  s.resize(1, 3, 1, 1);
+  siglab::sdk::Rng rng(4);
+  b.sample_into(rng, 1, 3, s, 0);
+  CHECK(s.valid[0] == 1);
+  CHECK(s.valid[1] == 0);
+  CHECK(s.valid[2] == 0);
+}
+
+TEST_CASE("a 1M-transition buffer for a 42-dim task costs what its floats cost, within 10%", "[replay][memory]") {
+  const size_t capacity = 1000000;
+  const uint32_t obs = 42, act = 7;
+  ReplayBuffer b(obs, act, capacity);
+  // The floats a transition needs: obs, next_obs, action, reward, mask, MC return.
+  const double floats_bytes = double(capacity) * (2 * obs + act + 3) * sizeof(float);
+  CHECK(double(b.bytes_allocated()) >= floats_bytes);
+  CHECK(double(b.bytes_allocated()) / floats_bytes < 1.10);
+}

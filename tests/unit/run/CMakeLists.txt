@@ -1,0 +1,1 @@
+siglab_add_test(run_test SOURCES json_schema_test.cpp run_config_test.cpp schedule_test.cpp LINK siglab_run LABELS unit)

@@ -1,0 +1,1 @@
+siglab_add_test(sdk_test SOURCES plugin_glue_test.cpp random_test.cpp LINK siglab_sdk LABELS unit)
