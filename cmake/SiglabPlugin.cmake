@@ -22,6 +22,8 @@ function(siglab_add_plugin target)
   if(P_OUTPUT_DIRECTORY)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${P_OUTPUT_DIRECTORY}")
   elseif(DEFINED SIGLAB_PLUGIN_OUTPUT_DIR)
+    # In the siglab tree: a built-in plugin, beside the host in the build and in the install.
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${SIGLAB_PLUGIN_OUTPUT_DIR}")
+    install(TARGETS ${target} LIBRARY DESTINATION ${SIGLAB_PLUGIN_SUBDIR})
   endif()
 endfunction()

@@ -362,6 +362,7 @@ struct Trainer::State {
     int64_t t = 0;
     bool interrupted = false;
     int64_t last_eval = -1;
+    try {
     for (t = 1; t <= tc.total_timesteps; ++t) {
       if (stopped()) {
         interrupted = true;
@@ -382,6 +383,14 @@ struct Trainer::State {
       }
       if (t % tc.log_every == 0) log_period(t);
       if ((t & 63) == 0 || t == tc.total_timesteps) progress(t);
+    }
+    } catch (...) {
+      // Keep what the failing period reported (the losses before a divergence matter most).
+      try {
+        log_period(t);  // the failing timestep never reached its own log point
+      } catch (...) {
+      }
+      throw;
     }
     t = std::min(t, tc.total_timesteps);
     if (!interrupted && last_eval != t) evaluate(t);

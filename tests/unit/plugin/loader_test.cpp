@@ -89,7 +89,7 @@ TEST_CASE("an unknown name lists what is available and what was refused", "[load
   }
 }
 
-TEST_CASE("instances: a refusing constructor's reason reaches the host; errors carry the plugin's text", "[loader]") {
+TEST_CASE("instances: a refusing constructor's reason reaches the host and errors carry the plugin's text", "[loader]") {
   Registry r;
   r.scan_directory(kFixtures + "/failing");
   const auto& picky = r.find(SIGLAB_KIND_ENV, "picky");

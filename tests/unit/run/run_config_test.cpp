@@ -29,7 +29,7 @@ TEST_CASE("a minimal config gets every trainer default", "[config]") {
   CHECK(c.resolved["env"]["config"] == json::object());
 }
 
-TEST_CASE("--set overrides reach nested keys and parse JSON values", "[config]") {
+TEST_CASE("overrides with --set reach nested keys and parse JSON values", "[config]") {
   json raw = minimal();
   apply_override(raw, "trainer.total_timesteps=2000");
   apply_override(raw, "algorithm.config.hidden=[64,64]");

@@ -75,7 +75,7 @@ TEST_CASE("a constructor's exception becomes a status and the create error text"
   CHECK(c.h == nullptr);
 }
 
-TEST_CASE("sdk::Error keeps its status; last_error holds the message; the env keeps working", "[sdk]") {
+TEST_CASE("sdk::Error keeps its status, last_error holds the message, the env keeps working", "[sdk]") {
   Created c;
   REQUIRE(c.status == SIGLAB_OK);
   float obs[2], act[1] = {0.95f};

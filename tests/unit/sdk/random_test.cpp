@@ -7,7 +7,7 @@
 
 using siglab::sdk::Rng;
 
-TEST_CASE("the same seed gives the same stream; the first values are pinned", "[rng]") {
+TEST_CASE("the same seed gives the same stream and different seeds differ", "[rng]") {
   Rng a(42), b(42);
   for (int i = 0; i < 100; ++i) REQUIRE(a.next_u64() == b.next_u64());
   // Golden value: changes only if the generator itself is changed on purpose.

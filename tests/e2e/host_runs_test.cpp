@@ -1,0 +1,69 @@
+// siglab run writes a finished run whose rows read back with SQL; the same seed gives the same
+// numbers, another seed other numbers.
+#include <catch2/catch.hpp>
+
+#include "host.hpp"
+#include "sqlite_rows.hpp"
+
+using namespace siglab::test;
+
+TEST_CASE("the quickstart config writes a finished run with scalars, eval episodes and its config", "[e2e]") {
+  TempDir dir("quickstart");
+  const std::string db = dir.file("q.db");
+  const Result r = run_siglab({"run", kSource + "/experiments/quickstart.json", "--db", db});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("run 1 finished: 5000 timesteps, 5000 env steps"));
+  CHECK_THAT(r.out, Catch::Contains("siglab query --db " + db));
+  CHECK(query_one(db, "SELECT status FROM runs") == "finished");
+  CHECK(query_one(db, "SELECT env_steps FROM runs") == "5000");
+  CHECK(query_one(db, "SELECT count(*) FROM episodes WHERE kind = 'eval'") == "25");  // 5 rounds x 5
+  CHECK(query_one(db, "SELECT count(DISTINCT timestep) FROM scalars") == "5");
+  CHECK(query_one(db, "SELECT value FROM scalars WHERE key = 'buffer/real' AND timestep = 5000") == "5000.0");
+  // The resolved config holds every default the run used.
+  CHECK(query_one(db, "SELECT json_extract(config_json, '$.trainer.gamma') FROM runs") == "0.99");
+  CHECK(query_one(db, "SELECT json_extract(config_json, '$.env.config.horizon') FROM runs") == "200");
+  CHECK(query_one(db, "SELECT length(json_extract(plugins, '$[0].sha256')) FROM runs") == "64");
+  CHECK(query_one(db, "SELECT experiment_id IS NOT NULL FROM runs") == "1");
+  // Pendulum episodes are 200 steps; a random policy's return is far below zero.
+  CHECK(query_one(db, "SELECT min(length) = 200 AND max(length) = 200 FROM episodes") == "1");
+  CHECK(std::stod(query_one(db, "SELECT avg(return) FROM episodes WHERE kind = 'train'")) < -500);
+}
+
+TEST_CASE("the same seed gives identical scalars and episodes, another seed does not", "[e2e][determinism]") {
+  TempDir dir("determinism");
+  const std::string config = write_config(dir, kShortRun);
+  for (const char* db : {"a.db", "b.db"}) REQUIRE(run_siglab({"run", config, "--db", dir.file(db), "--quiet"}).exit_code == 0);
+  REQUIRE(run_siglab({"run", config, "--db", dir.file("c.db"), "--quiet", "--seed", "4"}).exit_code == 0);
+  const std::string scalars = "SELECT timestep, env_steps, key, value FROM scalars ORDER BY key, timestep";
+  const std::string episodes = "SELECT timestep, env_steps, kind, return, length, success FROM episodes ORDER BY rowid";
+  const auto a_s = query(dir.file("a.db"), scalars), b_s = query(dir.file("b.db"), scalars);
+  REQUIRE(a_s.size() > 10);
+  CHECK(a_s == b_s);
+  const auto a_e = query(dir.file("a.db"), episodes);
+  CHECK(a_e == query(dir.file("b.db"), episodes));
+  CHECK(a_e != query(dir.file("c.db"), episodes));
+}
+
+TEST_CASE("overrides with --set are applied and recorded in the stored config", "[e2e]") {
+  TempDir dir("override");
+  const std::string db = dir.file("o.db");
+  const Result r = run_siglab({"run", write_config(dir, kShortRun), "--db", db, "--quiet", "--set",
+                           "trainer.total_timesteps=1200", "--set", "env.config.g=9.81"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK(query_one(db, "SELECT env_steps FROM runs") == "1200");
+  CHECK(query_one(db, "SELECT json_extract(config_json, '$.env.config.g') FROM runs") == "9.81");
+  CHECK(query_one(db, "SELECT total_timesteps FROM runs") == "1200");
+}
+
+TEST_CASE("two runs in one database get their own rows", "[e2e]") {
+  TempDir dir("two");
+  const std::string db = dir.file("t.db");
+  const std::string config = write_config(dir, kShortRun);
+  REQUIRE(run_siglab({"run", config, "--db", db, "--quiet"}).exit_code == 0);
+  REQUIRE(run_siglab({"run", config, "--db", db, "--quiet", "--seed", "9"}).exit_code == 0);
+  CHECK(query_one(db, "SELECT count(*) FROM runs WHERE status = 'finished'") == "2");
+  CHECK(query_one(db, "SELECT group_concat(seed) FROM (SELECT seed FROM runs ORDER BY run_id)") == "3,9");
+  CHECK(query_one(db, "SELECT count(DISTINCT run_id) FROM scalars") == "2");
+}
