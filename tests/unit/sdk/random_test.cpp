@@ -10,12 +10,10 @@ using siglab::sdk::Rng;
 TEST_CASE("the same seed gives the same stream and different seeds differ", "[rng]") {
   Rng a(42), b(42);
   for (int i = 0; i < 100; ++i) REQUIRE(a.next_u64() == b.next_u64());
-  // Golden value: changes only if the generator itself is changed on purpose.
+  // Golden values: they change only if the generator itself is changed on purpose.
   Rng c(0);
-  const uint64_t first = c.next_u64();
-  Rng d(0);
-  CHECK(d.next_u64() == first);
-  CHECK(Rng(1).next_u64() != first);
+  CHECK(c.next_u64() == 0x53175d61490b23dfull);
+  CHECK(Rng(1).next_u64() == 0xcfc5d07f6f03c29bull);
 }
 
 TEST_CASE("uniform and normal draws have the right moments", "[rng]") {
