@@ -1,6 +1,7 @@
 #include "run/trainer.hpp"
 
 #include "rl/replay_buffer.hpp"
+#include "run/demonstrations.hpp"
 #include "run/schedule.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,20 +17,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Actions cross the algorithm ABI in [-1,1]; the env takes them in its own bounds.
-void to_env_units(const sdk::EnvSpec& spec, const float* a, float* out) {
-  for (uint32_t i = 0; i < spec.act_dim; ++i) {
-    const float u = std::clamp(a[i], -1.0f, 1.0f);
-    out[i] = spec.act_low[i] + 0.5f * (u + 1.0f) * (spec.act_high[i] - spec.act_low[i]);
-  }
-}
-void to_normalised(const sdk::EnvSpec& spec, const float* a, float* out) {
-  for (uint32_t i = 0; i < spec.act_dim; ++i) {
-    const float range = spec.act_high[i] - spec.act_low[i];
-    out[i] = range > 0 ? std::clamp(2.0f * (a[i] - spec.act_low[i]) / range - 1.0f, -1.0f, 1.0f) : 0.0f;
-  }
-}
 
 // Host callbacks handed to generators. Each keeps its own batch storage: a sampler's pointers
 // stay valid until its next call, as the ABI promises.
@@ -157,36 +144,13 @@ struct Trainer::State {
 
   // One demonstrator episode on the training env; kept (flagged demo) only if it succeeds.
   void collect_demo_episode() {
-    parts.env.reset(rng.derive(0xde30), obs.data());
-    std::vector<float> o, a, r, no, m;
-    bool success = false, terminal = false;
-    int64_t length = 0;
-    double ret = 0.0;
-    for (uint32_t step = 0; step < spec.horizon; ++step) {
-      parts.env.demo_act(env_act.data());
-      to_normalised(spec, env_act.data(), act.data());
-      // The env gets exactly the action that is stored (after normalising and clipping).
-      to_env_units(spec, act.data(), env_act.data());
-      const siglab_step_result res = parts.env.step(env_act.data(), next_obs.data());
-      o.insert(o.end(), obs.begin(), obs.end());
-      a.insert(a.end(), act.begin(), act.end());
-      r.push_back(res.reward);
-      no.insert(no.end(), next_obs.begin(), next_obs.end());
-      m.push_back(res.terminated ? 0.0f : 1.0f);
-      ret += res.reward;
-      ++length;
-      success = success || res.success;
-      obs = next_obs;
-      if (res.terminated || res.truncated) {
-        terminal = res.terminated;
-        break;
-      }
-    }
-    writer.episode(0, 0, db::EpisodeKind::Demo, ret, length, success);
-    if (!success) return;
-    for (int64_t i = 0; i < length; ++i)
-      real.add(&o[i * spec.obs_dim], &a[i * spec.act_dim], r[i], &no[i * spec.obs_dim], m[i], true, false);
-    real.end_episode(terminal, tc.gamma);
+    const DemoEpisode e = run_demo_episode(parts.env, rng.derive(0xde30));
+    writer.episode(0, 0, db::EpisodeKind::Demo, e.ret, e.length, e.success);
+    if (!e.success) return;
+    for (int64_t i = 0; i < e.length; ++i)
+      real.add(&e.obs[i * spec.obs_dim], &e.act[i * spec.act_dim], e.reward[i], &e.next_obs[i * spec.obs_dim], e.mask[i],
+               true, false);
+    real.end_episode(e.terminal, tc.gamma);
   }
 
   void collect_demos() {

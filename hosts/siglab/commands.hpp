@@ -16,5 +16,6 @@ struct Command {
 Command add_plugins_command(CLI::App& app);
 Command add_run_command(CLI::App& app, const std::string& command_line);
 Command add_query_command(CLI::App& app);
+Command add_demo_command(CLI::App& app, const std::string& command_line);
 
 }  // namespace siglab::cli

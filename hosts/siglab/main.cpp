@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   auto run = siglab::cli::add_run_command(app, command_line);
   auto query = siglab::cli::add_query_command(app);
+  auto demo = siglab::cli::add_demo_command(app, command_line);
 
   try {
     app.parse(argc, argv);
@@ -25,5 +26,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(plugins.command)) return plugins.run();
   if (app.got_subcommand(run.command)) return run.run();
   if (app.got_subcommand(query.command)) return query.run();
+  if (app.got_subcommand(demo.command)) return demo.run();
   return siglab::cli::kExitUsage;
 }
