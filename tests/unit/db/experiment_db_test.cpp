@@ -1,0 +1,181 @@
+// Database::open: migration, idempotent reopen, refusal of newer/foreign files, read-only mode.
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+#include "db_test_support.hpp"
+
+using namespace siglab::db;
+using siglab::db::test::TempDir;
+
+namespace {
+
+// The public contract: every name users script against, with the columns they may select.
+const std::vector<std::pair<std::string, std::string>> kPublicNames = {
+    {"experiments", "experiment_id, name, description, created_at"},
+    {"runs",
+     "run_id, run_uuid, experiment_id, algorithm, env, generator, seed, config_json, plugins, host, "
+     "git_revision, host_version, command_line, switch_mode, status, failure_reason, started_at, "
+     "finished_at, heartbeat_at, env_steps, total_timesteps"},
+    {"scalars", "run_id, timestep, env_steps, key, value"},
+    {"events", "run_id, timestep, env_steps, kind, payload"},
+    {"episodes", "run_id, timestep, env_steps, kind, return, length, success"},
+    {"timings", "run_id, timestep, phase, seconds"},
+    {"metric_keys", "key_id, name"},
+    {"task_thresholds", "env, success_threshold"},
+    {"settings", "stale_after_s, default_success_threshold"},
+    {"run_status",
+     "run_id, run_uuid, experiment, algorithm, env, generator, switch_mode, seed, status, "
+     "stored_status, heartbeat_age_s, failure_reason, started_at, finished_at, heartbeat_at, "
+     "env_steps, total_timesteps"},
+    {"v_eval", "run_id, eval_round, timestep, env_steps, mean_return, std_return, success_rate, n_episodes"},
+    {"v_env_steps", "run_id, algorithm, env, generator, switch_mode, seed, status, env_steps, "
+                    "total_timesteps, switch_timestep, switch_env_steps"},
+    {"v_steps_to_threshold", "run_id, algorithm, env, generator, switch_mode, seed, status, "
+                             "threshold, timestep, env_steps, reached"},
+    {"v_reduction_ratio", "experiment_id, experiment, algorithm, env, generator, switch_mode, k0, k1, "
+                          "delta, n0, n0_success, n1, n1_success"},
+    {"v_switch_ablation",
+     "experiment, algorithm, env, generator, fixed_n, fixed_switch_timestep, fixed_env_steps, "
+     "fixed_success_rate, adaptive_n, adaptive_switch_timestep, adaptive_env_steps, "
+     "adaptive_success_rate"},
+    {"v_curve", "algorithm, env, generator, switch_mode, timestep, env_steps, n_seeds, mean_success, "
+                "stderr_success, mean_return, stderr_return"},
+};
+
+void make_raw_file(const std::string& path, const std::string& sql) {
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &raw) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(raw);
+}
+
+}  // namespace
+
+TEST_CASE("open creates every public table and view with its columns", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("x.db"));
+  CHECK(db.schema_version() == Database::current_schema_version());
+  CHECK(Database::current_schema_version() == 1);
+  for (const auto& [name, columns] : kPublicNames) {
+    INFO(name);
+    CHECK_NOTHROW(test::rows(db, "SELECT " + columns + " FROM " + name + " LIMIT 0"));
+  }
+  CHECK(test::text(db, "PRAGMA journal_mode") == "wal");
+  CHECK(test::integer(db, "PRAGMA foreign_keys") == 1);
+  CHECK(test::integer(db, "PRAGMA synchronous") == 1);  // NORMAL
+  CHECK(test::integer(db, "PRAGMA busy_timeout") == 10000);
+  CHECK(test::text(db, "PRAGMA integrity_check") == "ok");
+}
+
+TEST_CASE("reopening a current database changes nothing", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("x.db");
+  std::string schema_before;
+  {
+    auto db = Database::open(path);
+    db.exec("INSERT INTO experiments(name) VALUES ('kept')");
+    schema_before = test::text(db, "SELECT group_concat(sql, ';') FROM sqlite_schema");
+  }
+  for (int i = 0; i < 3; ++i) {
+    auto db = Database::open(path);
+    CHECK(db.schema_version() == 1);
+    CHECK(test::text(db, "SELECT group_concat(sql, ';') FROM sqlite_schema") == schema_before);
+    CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
+    CHECK(test::text(db, "SELECT name FROM experiments") == "kept");
+  }
+}
+
+TEST_CASE("many processes' worth of connections migrating one new file at once agree", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("race.db");
+  std::vector<std::thread> threads;
+  std::atomic<int> failures{0};
+  for (int i = 0; i < 8; ++i) {
+    threads.emplace_back([&] {
+      try {
+        auto db = Database::open(path);
+      } catch (...) {
+        ++failures;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  CHECK(failures == 0);
+  auto db = Database::open(path);
+  CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
+  CHECK(test::integer(db, "SELECT count(*) FROM sqlite_schema WHERE name = 'runs'") == 1);
+}
+
+TEST_CASE("a database written by a newer schema is refused and left alone", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("newer.db");
+  make_raw_file(path, "CREATE TABLE future(x); PRAGMA user_version = 7;");
+  for (auto mode : {OpenMode::ReadWrite, OpenMode::ReadOnly}) {
+    try {
+      Database::open(path, mode);
+      FAIL("newer schema accepted");
+    } catch (const DbError& e) {
+      CHECK(std::string(e.what()) ==
+            path + ": database schema version 7 is newer than this siglab (1); upgrade siglab");
+    }
+  }
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &raw) == SQLITE_OK);
+  CHECK(test::rows(raw, "PRAGMA user_version")[0][0] == "7");
+  CHECK(test::rows(raw, "PRAGMA journal_mode")[0][0] == "delete");  // not switched to WAL
+  sqlite3_close(raw);
+}
+
+TEST_CASE("a foreign SQLite file with tables but no version is not migrated", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("foreign.db");
+  make_raw_file(path, "CREATE TABLE mine(x);");
+  CHECK_THROWS_WITH(Database::open(path), Catch::StartsWith(path + ": not a siglab database"));
+}
+
+TEST_CASE("a file that is not a database is refused with its name", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("junk.db");
+  { std::FILE* f = std::fopen(path.c_str(), "w"); std::fputs("this is not sqlite, not at all....", f); std::fclose(f); }
+  CHECK_THROWS_WITH(Database::open(path), Catch::StartsWith(path + ": "));
+  CHECK_THROWS_WITH(Database::open(tmp.file("missing/none.db")), Catch::StartsWith(tmp.file("missing/none.db") + ": "));
+}
+
+TEST_CASE("read-only open reads but cannot write, and never migrates", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("ro.db");
+  { auto db = Database::open(path); db.exec("INSERT INTO experiments(name) VALUES ('e')"); }
+
+  auto ro = Database::open(path, OpenMode::ReadOnly);
+  CHECK(test::text(ro, "SELECT name FROM experiments") == "e");
+  CHECK_THROWS_WITH(ro.exec("INSERT INTO experiments(name) VALUES ('f')"),
+                    Catch::StartsWith(path + ": ") && Catch::Contains("readonly"));
+  CHECK_THROWS_AS(RunWriter(ro, test::sample_info()), DbError);
+
+  // An empty file stays empty: read-only never creates tables.
+  const auto empty = tmp.file("empty.db");
+  make_raw_file(empty, "PRAGMA user_version = 0;");
+  auto ro_empty = Database::open(empty, OpenMode::ReadOnly);
+  CHECK(ro_empty.schema_version() == 0);
+  CHECK(test::integer(ro_empty, "SELECT count(*) FROM sqlite_schema") == 0);
+}
+
+TEST_CASE("errors from exec name the file", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("e.db");
+  auto db = Database::open(path);
+  CHECK_THROWS_WITH(db.exec("SELECT * FROM no_such_table"),
+                    Catch::StartsWith(path + ": ") && Catch::Contains("no_such_table"));
+  // STRICT and CHECK constraints hold.
+  CHECK_THROWS_AS(db.exec("INSERT INTO experiments(name, created_at) VALUES ('x', 'yesterday')"), DbError);
+}
+
+TEST_CASE("a moved Database keeps its connection", "[db]") {
+  TempDir tmp;
+  auto a = Database::open(tmp.file("m.db"));
+  Database b = std::move(a);
+  CHECK(b.schema_version() == 1);
+  a = Database::open(tmp.file("n.db"));
+  CHECK(a.path() == tmp.file("n.db"));
+}
