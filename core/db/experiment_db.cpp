@@ -3,6 +3,8 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
+#include <thread>
 #include <utility>
 
 #include "db/migrations.hpp"
@@ -11,6 +13,9 @@
 namespace siglab::db {
 
 namespace {
+
+// Waiting beats failing: another run's writer holds the lock for one short batch at a time.
+constexpr int kBusyTimeoutMs = 10000;
 
 int read_user_version(sqlite3* db, const std::string& path) {
   detail::Stmt s(db, path, "PRAGMA user_version");
@@ -26,20 +31,43 @@ void refuse_if_newer(int version, const std::string& path) {
   }
 }
 
-// WAL is a property of the file: set it once (it needs a moment of exclusive access), and only
-// check it on later opens.
+// The journal mode ("wal", "delete", ...), or "" when the file is busy.
+std::string try_journal_mode(sqlite3* db, const std::string& path, const char* sql) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) {
+    detail::throw_sqlite(db, path, std::string("cannot prepare ") + sql);
+  }
+  const int rc = sqlite3_step(s);
+  std::string mode;
+  if (rc == SQLITE_ROW) {
+    const auto* t = sqlite3_column_text(s, 0);
+    mode = t != nullptr ? reinterpret_cast<const char*>(t) : "";
+  }
+  sqlite3_finalize(s);
+  if (rc == SQLITE_ROW) return mode;
+  if (rc == SQLITE_BUSY || rc == SQLITE_LOCKED) return "";
+  detail::throw_sqlite(db, path, std::string("\"") + sql + "\" failed");
+}
+
+// WAL is a property of the file: set it once, and only check it on later opens. Switching needs
+// a moment of exclusive access, and SQLite answers SQLITE_BUSY there without calling the busy
+// handler (seen when 8 connections open one new file at once), so we wait ourselves, checking
+// whether another connection made the switch meanwhile.
 void ensure_wal(sqlite3* db, const std::string& path) {
-  detail::Stmt get(db, path, "PRAGMA journal_mode");
-  get.step();
-  if (get.column_text(0) == "wal") return;
-  get.reset();
-  detail::Stmt set(db, path, "PRAGMA journal_mode=WAL");
-  set.step();
-  const std::string mode = set.column_text(0);
-  // In-memory databases cannot be WAL; they report "memory" and are fine for what they are.
-  if (mode != "wal" && mode != "memory") {
-    throw DbError(path + ": cannot switch to WAL journal mode (got '" + mode +
-                  "'); is the file on a network filesystem?");
+  using namespace std::chrono;
+  const auto deadline = steady_clock::now() + milliseconds(kBusyTimeoutMs);
+  for (;;) {
+    if (try_journal_mode(db, path, "PRAGMA journal_mode") == "wal") return;
+    const std::string mode = try_journal_mode(db, path, "PRAGMA journal_mode=WAL");
+    if (mode == "wal" || mode == "memory") return;  // in-memory databases cannot be WAL
+    if (!mode.empty()) {
+      throw DbError(path + ": cannot switch to WAL journal mode (got '" + mode +
+                    "'); is the file on a network filesystem?");
+    }
+    if (steady_clock::now() > deadline) {
+      throw DbError(path + ": cannot switch to WAL journal mode: database is locked");
+    }
+    std::this_thread::sleep_for(milliseconds(5));
   }
 }
 
@@ -86,8 +114,7 @@ Database Database::open(const std::string& path, OpenMode mode) {
   }
   Database d(raw, path);  // owns the handle from here on, also when a step below throws
   sqlite3_extended_result_codes(raw, 1);
-  // Waiting beats failing: another run's writer holds the lock for one short batch at a time.
-  sqlite3_busy_timeout(raw, 10000);
+  sqlite3_busy_timeout(raw, kBusyTimeoutMs);
   d.exec("PRAGMA foreign_keys = ON");
   // Before anything writes to the file: a newer siglab's database is left exactly as it is.
   refuse_if_newer(d.schema_version(), path);

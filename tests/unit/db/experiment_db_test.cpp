@@ -1,6 +1,7 @@
 // Database::open: migration, idempotent reopen, refusal of newer/foreign files, read-only mode.
 #include <catch2/catch.hpp>
 
+#include <mutex>
 #include <thread>
 
 #include "db_test_support.hpp"
@@ -90,18 +91,20 @@ TEST_CASE("many processes' worth of connections migrating one new file at once a
   TempDir tmp;
   const auto path = tmp.file("race.db");
   std::vector<std::thread> threads;
-  std::atomic<int> failures{0};
+  std::mutex mu;
+  std::vector<std::string> errors;
   for (int i = 0; i < 8; ++i) {
     threads.emplace_back([&] {
       try {
         auto db = Database::open(path);
-      } catch (...) {
-        ++failures;
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mu);
+        errors.emplace_back(e.what());
       }
     });
   }
   for (auto& t : threads) t.join();
-  CHECK(failures == 0);
+  CHECK(errors == std::vector<std::string>{});
   auto db = Database::open(path);
   CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
   CHECK(test::integer(db, "SELECT count(*) FROM sqlite_schema WHERE name = 'runs'") == 1);
