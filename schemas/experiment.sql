@@ -114,7 +114,7 @@ CREATE INDEX timings_by_run ON timings(run_id, phase, timestep);
 -- Per-env success threshold for steps-to-threshold; envs without a row use settings.
 CREATE TABLE task_thresholds(
   env TEXT PRIMARY KEY,
-  success_threshold REAL NOT NULL CHECK (success_threshold BETWEEN 0 AND 1)
+  success_threshold REAL NOT NULL DEFAULT 0.8 CHECK (success_threshold BETWEEN 0 AND 1)
 ) STRICT;
 
 ------------------------------------------------------------------------------------------------

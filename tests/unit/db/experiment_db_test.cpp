@@ -1,9 +1,12 @@
 // Database::open: migration, idempotent reopen, refusal of newer/foreign files, read-only mode.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
+#include "db/migrations.hpp"
 #include "db_test_support.hpp"
 
 using namespace siglab::db;
@@ -87,7 +90,7 @@ TEST_CASE("reopening a current database changes nothing", "[db]") {
   }
 }
 
-TEST_CASE("many processes' worth of connections migrating one new file at once agree", "[db]") {
+TEST_CASE("eight connections migrating one new file at once agree", "[db]") {
   TempDir tmp;
   const auto path = tmp.file("race.db");
   std::vector<std::thread> threads;
@@ -181,4 +184,40 @@ TEST_CASE("a moved Database keeps its connection", "[db]") {
   CHECK(b.schema_version() == 1);
   a = Database::open(tmp.file("n.db"));
   CHECK(a.path() == tmp.file("n.db"));
+}
+
+TEST_CASE("the embedded schema is schemas/experiment.sql as it is now", "[db]") {
+  std::ifstream f(std::string(SIGLAB_TEST_SOURCE_DIR) + "/schemas/experiment.sql", std::ios::binary);
+  REQUIRE(f);
+  std::stringstream text;
+  text << f.rdbuf();
+  CHECK(detail::schema_v1_sql() == text.str());
+  // Steps are contiguous from 0, so every older file has a path to the current version.
+  int from = 0;
+  for (const auto& m : detail::migrations()) CHECK(m.from == from++);
+  CHECK(from == Database::current_schema_version());
+}
+
+TEST_CASE("deleting a run deletes its rows, and orphan rows are refused", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("fk.db"));
+  int64_t run = 0;
+  {
+    RunWriter w(db, test::sample_info());
+    run = w.run_id();
+    w.scalar(1, 1, "a", 1.0);
+    w.event(1, 1, "switch", "{}");
+    w.episode(1, 1, EpisodeKind::Eval, 1.0, 1, true);
+    w.timing(1, "env", 0.1);
+    w.finish(RunStatus::Finished, "", 1);
+  }
+  CHECK_THROWS_AS(db.exec("INSERT INTO events(run_id, timestep, env_steps, kind) VALUES (999, 0, 0, 'x')"),
+                  DbError);
+  db.exec("DELETE FROM runs WHERE run_id = " + std::to_string(run));
+  for (const char* t : {"scalar_points", "events", "episodes", "timings"}) {
+    INFO(t);
+    CHECK(test::integer(db, std::string("SELECT count(*) FROM ") + t) == 0);
+  }
+  db.exec("INSERT INTO task_thresholds(env) VALUES ('push')");
+  CHECK(test::real(db, "SELECT success_threshold FROM task_thresholds WHERE env = 'push'") == 0.8);
 }
