@@ -1,6 +1,9 @@
 // Database::open: migration, idempotent reopen, refusal of newer/foreign files, read-only mode.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -111,6 +114,38 @@ TEST_CASE("eight connections migrating one new file at once agree", "[db]") {
   auto db = Database::open(path);
   CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
   CHECK(test::integer(db, "SELECT count(*) FROM sqlite_schema WHERE name = 'runs'") == 1);
+}
+
+TEST_CASE("eight processes opening one new file at once all succeed", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("procs.db");
+  std::vector<pid_t> children;
+  for (int i = 0; i < 8; ++i) {
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      try {
+        auto db = Database::open(path);
+        RunWriter w(db, test::sample_info());
+        w.finish(RunStatus::Finished, "", 0);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        ::_exit(1);
+      }
+      ::_exit(0);
+    }
+    children.push_back(pid);
+  }
+  int ok = 0;
+  for (pid_t pid : children) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ok += WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+  CHECK(ok == 8);
+  auto db = Database::open(path);
+  CHECK(test::integer(db, "SELECT count(*) FROM runs WHERE status = 'finished'") == 8);
+  CHECK(test::integer(db, "SELECT count(*) FROM experiments") == 1);
 }
 
 TEST_CASE("a database written by a newer schema is refused and left alone", "[db]") {
