@@ -39,16 +39,20 @@ siglab_status sample_cb(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* o
 }
 uint64_t size_cb(void* ctx) { return static_cast<SamplerContext*>(ctx)->buffer->size(); }
 
-siglab_status policy_cb(void* ctx, const float* obs, uint32_t n, uint32_t obs_dim, int32_t deterministic,
-                        float* act, uint32_t act_dim) {
-  auto* algorithm = static_cast<plugin::AlgorithmInstance*>(ctx);
-  (void)obs_dim;
-  (void)act_dim;
+struct PolicyContext {
+  plugin::AlgorithmInstance* algorithm;
+  std::string error;  // the algorithm's message when a generator's policy call failed
+};
+
+siglab_status policy_cb(void* ctx, const float* obs, uint32_t n, uint32_t /*obs_dim*/, int32_t deterministic,
+                        float* act, uint32_t /*act_dim*/) {
+  auto* c = static_cast<PolicyContext*>(ctx);
   try {
-    algorithm->act(obs, n, deterministic != 0, act);
+    c->algorithm->act(obs, n, deterministic != 0, act);
     return SIGLAB_OK;
-  } catch (...) {
-    return SIGLAB_E_INTERNAL;  // the algorithm's message is rethrown by the trainer's own call below
+  } catch (const std::exception& e) {
+    c->error = e.what();
+    return SIGLAB_E_INTERNAL;
   }
 }
 
@@ -104,6 +108,7 @@ struct Trainer::State {
   rl::BatchStorage batch, demo_batch;
 
   SamplerContext real_sampler_ctx, start_sampler_ctx;
+  PolicyContext policy_ctx;
   SinkContext sink_ctx;
   siglab_sampler real_sampler{}, start_sampler{};
   siglab_policy policy{};
@@ -135,7 +140,8 @@ struct Trainer::State {
     sink_ctx = {&imagined, 0};
     real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb};
     start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb};
-    policy = {sizeof(siglab_policy), &parts.algorithm, &policy_cb};
+    policy_ctx = {&parts.algorithm, {}};
+    policy = {sizeof(siglab_policy), &policy_ctx, &policy_cb};
     sink = {sizeof(siglab_transition_sink), &sink_ctx, &append_cb};
     advice.struct_size = sizeof(advice);
   }
@@ -240,7 +246,13 @@ struct Trainer::State {
     advice = parts.generator->advise(t);
     period_generator_train_s += seconds_since(t0);
     t0 = Clock::now();
-    parts.generator->imagine(start_sampler, policy, sink, t);
+    try {
+      parts.generator->imagine(start_sampler, policy, sink, t);
+    } catch (const std::exception& e) {
+      // A failure inside the policy callback is the algorithm's: say so with its own message.
+      if (!policy_ctx.error.empty()) throw std::runtime_error(std::string(e.what()) + "; the policy said: " + policy_ctx.error);
+      throw;
+    }
     period_imagine_s += seconds_since(t0);
   }
 

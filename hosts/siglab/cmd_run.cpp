@@ -114,7 +114,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
       if (s.eval_return) std::printf(", final eval return %.2f, success %.2f", *s.eval_return, s.eval_success.value_or(0));
       if (s.switched_at >= 0) std::printf(", switched at t=%lld", (long long)s.switched_at);
       std::printf("\nresults: %s (run_id %lld)\nlook:    siglab query --db %s \"SELECT timestep, env_steps, kind, "
-                  "\\\"return\\\", success FROM episodes WHERE run_id = %lld AND kind = 'eval'\"\n",
+                  "return, success FROM episodes WHERE run_id = %lld AND kind = 'eval'\"\n",
                   o.db.c_str(), (long long)writer->run_id(), o.db.c_str(), (long long)writer->run_id());
     }
     return kExitOk;
