@@ -16,6 +16,11 @@ class MetricAccumulator {
     sum += value;
     ++count;
   }
+  // Events plugins report; the trainer writes them with the current timestep.
+  void add_event(std::string kind, std::string payload) { events_.emplace_back(std::move(kind), std::move(payload)); }
+  std::vector<std::pair<std::string, std::string>> take_events() { return std::exchange(events_, {}); }
+  bool has_events() const { return !events_.empty(); }
+
   // Means of the period, in key order (deterministic), and a fresh period.
   std::vector<std::pair<std::string, double>> take_means() {
     std::vector<std::pair<std::string, double>> out;
@@ -27,6 +32,7 @@ class MetricAccumulator {
 
  private:
   std::map<std::string, std::pair<double, long>> sums_;
+  std::vector<std::pair<std::string, std::string>> events_;
 };
 
 }  // namespace siglab::run

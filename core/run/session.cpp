@@ -18,6 +18,14 @@ void Session::report_cb(void* ctx, const char* key, double value) {
   if (key) static_cast<Session*>(ctx)->metrics_.add(key, value);
 }
 
+void Session::event_cb(void* ctx, const char* kind, const char* payload_json) {
+  if (!kind) return;
+  // A payload that is not a JSON object is kept as a string inside one, never dropped.
+  std::string payload = payload_json ? payload_json : "{}";
+  if (!json::accept(payload) || !json::parse(payload).is_object()) payload = json({{"text", payload}}).dump();
+  static_cast<Session*>(ctx)->metrics_.add_event(kind, payload);
+}
+
 Session::Session(RunConfig config, const plugin::Registry& registry) : config_(std::move(config)) {
   const auto& env_c = registry.find(SIGLAB_KIND_ENV, config_.env.name);
   const auto& algo_c = registry.find(SIGLAB_KIND_ALGORITHM, config_.algorithm.name);
@@ -35,6 +43,7 @@ Session::Session(RunConfig config, const plugin::Registry& registry) : config_(s
   host_.log = &log_cb;
   host_.report_scalar = &report_cb;
   host_.get_extension = nullptr;
+  host_.report_event = &event_cb;
 
   const RunSeeds seeds = RunSeeds::derive(config_.seed);
   env_.emplace(env_c, config_.env.config.dump(), seeds.env, &host_);

@@ -30,6 +30,7 @@ class Session {
  private:
   static void log_cb(void* ctx, int32_t level, const char* message);
   static void report_cb(void* ctx, const char* key, double value);
+  static void event_cb(void* ctx, const char* kind, const char* payload_json);
 
   RunConfig config_;
   MetricAccumulator metrics_;

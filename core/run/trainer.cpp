@@ -256,6 +256,13 @@ struct Trainer::State {
     period_imagine_s += seconds_since(t0);
   }
 
+  // Events the plugins reported during this timestep, written at it.
+  void write_plugin_events(int64_t t) {
+    if (!metrics.has_events()) return;
+    for (const auto& [kind, payload] : metrics.take_events()) writer.event(t, env_steps, kind, payload);
+    writer.flush(env_steps);
+  }
+
   void maybe_switch(int64_t t) {
     const bool ready = parts.generator && advice.switch_ready;
     if (!schedule.should_switch(t, ready)) return;
@@ -333,6 +340,7 @@ struct Trainer::State {
   Summary run() {
     collect_demos();
     pretrain();
+    write_plugin_events(0);
     new_episode();
     const int64_t min_real = std::max<int64_t>({int64_t(info.batch_size), tc.learning_starts, 1});
     int64_t t = 0;
@@ -353,6 +361,7 @@ struct Trainer::State {
         update(t, parts.generator != nullptr);
         period_update_s += seconds_since(t0);
       }
+      write_plugin_events(t);
       if (tc.eval_every > 0 && t % tc.eval_every == 0) {
         evaluate(t);
         last_eval = t;

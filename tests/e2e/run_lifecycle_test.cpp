@@ -110,4 +110,7 @@ TEST_CASE("an algorithm that fails mid-run: status failed with its message, earl
              Catch::Contains("algorithm 'failing': update: loss diverged (fixture) at t=1500"));
   CHECK(query_one(db, "SELECT max(timestep) FROM scalars WHERE key = 'loss/fixture'") == "1500");
   CHECK(query_one(db, "SELECT count(*) FROM episodes WHERE kind = 'eval'") == "1");
+  // An event the plugin reported through the host lands at the timestep it happened.
+  CHECK(query_one(db, "SELECT timestep || ':' || json_extract(payload, '$.timestep') FROM events WHERE kind = 'fixture_first_update'") ==
+        "4:4");  // batch size 4: the first update is at t = 4
 }

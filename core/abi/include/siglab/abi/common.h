@@ -72,6 +72,9 @@ typedef struct siglab_host {
   void (*report_scalar)(void* context, const char* key, double value);
   /* Optional host capabilities by string id with a revision ("siglab.host.xyz/1"), or NULL. */
   const void* (*get_extension)(void* context, const char* id);
+  /* Records an event at the current timestep (events table): kind [a-z0-9_], payload a JSON
+   * object or NULL. For rare facts (a generator's l0, a schedule change), not per-step data. */
+  void (*report_event)(void* context, const char* kind, const char* payload_json);
 } siglab_host;
 
 /* What the environment says about itself. Filled by env.get_spec; the algorithm and generator

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -49,6 +50,12 @@ class Host {
   // Scalars are averaged by the host over a log period; report every update.
   void report(const char* key, double value) const {
     if (host_ && host_->report_scalar) host_->report_scalar(host_->context, key, value);
+  }
+  // A rare fact for the events table, at the current timestep; payload is a JSON object.
+  void event(const char* kind, const std::string& payload_json) const {
+    if (host_ && host_->struct_size >= offsetof(siglab_host, report_event) + sizeof(host_->report_event) &&
+        host_->report_event)
+      host_->report_event(host_->context, kind, payload_json.c_str());
   }
 
  private:
