@@ -1,0 +1,96 @@
+// Env steps per second for the ODE tasks, through the plugin C table (as the host calls them),
+// on the calling thread only. Random policy: uniform actions in [-1,1]; resets are counted in
+// the time. Prints one line per task.
+//
+//   siglab_bench_envs [--steps N] [--policy random|demo] [task ...]   (tasks: navigation extraction push)
+#include "extraction.hpp"
+#include "navigation.hpp"
+#include "push.hpp"
+
+#include <siglab/sdk/plugin.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Figures {
+  double steps_per_s;
+  uint64_t steps, episodes, successes;
+};
+
+Figures run(const siglab_env_api* api, uint64_t steps, bool demo) {
+  siglab_create_args args{};
+  args.struct_size = sizeof args;
+  args.abi_version = SIGLAB_ABI_VERSION;
+  args.config_json = "{}";
+  char error[256] = "";
+  args.error = error;
+  args.error_capacity = sizeof error;
+  siglab_instance* env = nullptr;
+  if (api->create(&args, &env) != SIGLAB_OK) {
+    std::fprintf(stderr, "create failed: %s\n", error);
+    std::exit(1);
+  }
+  siglab_env_spec spec{};
+  spec.struct_size = sizeof spec;
+  api->get_spec(env, &spec);
+  std::vector<float> obs(spec.obs_dim), act(spec.act_dim);
+  siglab::sdk::Rng rng(12345);
+  uint64_t episodes = 1, successes = 0, seed = 1;
+  api->reset(env, seed, obs.data(), spec.obs_dim);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (uint64_t i = 0; i < steps; ++i) {
+    if (demo) api->demo_act(env, act.data(), spec.act_dim);
+    else
+      for (float& a : act) a = static_cast<float>(rng.uniform(-1.0, 1.0));
+    siglab_step_result r{};
+    r.struct_size = sizeof r;
+    if (api->step(env, act.data(), spec.act_dim, obs.data(), spec.obs_dim, &r) != SIGLAB_OK) {
+      std::fprintf(stderr, "step failed: %s\n", api->last_error(env));
+      r.terminated = 1;
+    }
+    if (r.success) ++successes;
+    if (r.terminated || r.truncated) {
+      ++episodes;
+      api->reset(env, ++seed, obs.data(), spec.obs_dim);
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  api->destroy(env);
+  return {steps / s, steps, episodes - 1, successes};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  uint64_t steps = 0;
+  bool demo = false;
+  std::vector<std::string> tasks;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--policy") && i + 1 < argc) demo = !std::strcmp(argv[++i], "demo");
+    else tasks.emplace_back(argv[i]);
+  }
+  if (tasks.empty()) tasks = {"navigation", "extraction", "push"};
+  for (const std::string& t : tasks) {
+    const siglab_env_api* api = nullptr;
+    uint64_t n = steps;
+    if (t == "navigation") api = siglab::sdk::detail::env_table<siglab::envs::Navigation>(), n = n ? n : 2000000;
+    else if (t == "extraction") api = siglab::sdk::detail::env_table<siglab::envs::Extraction>(), n = n ? n : 20000;
+    else if (t == "push") api = siglab::sdk::detail::env_table<siglab::envs::Push>(), n = n ? n : 20000;
+    else {
+      std::fprintf(stderr, "unknown task %s\n", t.c_str());
+      return 2;
+    }
+    const Figures f = run(api, n, demo);
+    std::printf("%-10s %-6s %10.0f steps/s  (%llu steps, %llu episodes ended, %llu successes)\n", t.c_str(),
+                demo ? "demo" : "random", f.steps_per_s, (unsigned long long)f.steps,
+                (unsigned long long)f.episodes, (unsigned long long)f.successes);
+  }
+  return 0;
+}

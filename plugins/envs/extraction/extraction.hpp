@@ -1,0 +1,76 @@
+// Extraction: lift the red (middle) block out of a row of three tall blocks with a parallel
+// gripper (MCAC's ObjExtraction, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
+#pragma once
+
+#include <odekit/tabletop.hpp>
+
+#include <siglab/sdk/components.hpp>
+#include <siglab/sdk/random.hpp>
+
+#include <array>
+#include <memory>
+
+namespace siglab::envs {
+
+class Extraction final : public sdk::Env {
+ public:
+  static constexpr const char* name = "extraction";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "Lift the red block out of three (MCAC Extraction) on ODE: obs 27, act 4, horizon 50, rewards {-1,0}";
+  static constexpr const char* config_schema = R"({
+    "type": "object", "additionalProperties": false,
+    "properties": {
+      "horizon": {"type": "integer", "default": 50, "minimum": 1, "maximum": 100000,
+                  "description": "steps until the episode is truncated"},
+      "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
+                   "description": "physics steps per env step"},
+      "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
+                     "description": "physics step [s]; control_dt = substeps * physics_dt"},
+      "finger_force": {"type": "number", "default": 20.0, "minimum": 1, "maximum": 200,
+                       "description": "force limit of each finger's slider motor [N]"}
+    }})";
+
+  // Geometry [m] (world frame: table top at z = 0, approach along -y).
+  static constexpr std::array<double, 3> kBlockSize{0.03, 0.06, 0.24};  // along row, across, tall
+  static constexpr double kBlockMass = 0.5, kBlockMu = 1.0;
+  static constexpr double kRestZ = 0.12;       // block centre resting on the table
+  static constexpr double kLiftSuccess = 0.03;  // red block this far above kRestZ = success
+  static constexpr double kSpacing = 0.05;     // neighbours' centres either side of the red one
+  static constexpr std::array<double, 3> kPalmStart{0.0, 0.2, 0.10};
+  static constexpr double kJawOffsetY = -0.08;  // finger centres relative to the palm
+  static constexpr double kOpenGap = 0.045, kTravel = 0.02;
+  static constexpr double kMoveScale = 0.02, kFingerScale = 0.1;  // action units [m]
+
+  explicit Extraction(const sdk::Context& ctx);
+  ~Extraction() override;
+
+  sdk::EnvSpec spec() const override;
+  void reset(uint64_t seed, std::span<float> obs) override;
+  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
+  void demo_act(std::span<float> act) override;
+
+  // For tests: the scene after reset.
+  odekit::World& world() { return *world_; }
+  odekit::Gripper& gripper() { return *gripper_; }
+  const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
+
+ private:
+  void observe(std::span<float> obs) const;
+  void require_running(const char* what) const;
+
+  sdk::Host host_;
+  uint32_t horizon_;
+  int substeps_;
+  double dt_;
+  double finger_force_;
+  sdk::Rng rng_;
+  std::unique_ptr<odekit::World> world_;
+  std::unique_ptr<odekit::Gripper> gripper_;
+  std::array<odekit::Box, 3> blocks_{};
+  odekit::Vec3 target_{};  // palm target, world frame
+  uint32_t steps_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace siglab::envs

@@ -1,0 +1,132 @@
+#include "navigation.hpp"
+
+#include <odekit/bodies.hpp>
+#include <odekit/config.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+namespace siglab::envs {
+
+Navigation::Navigation(const sdk::Context& ctx)
+    : horizon_(odekit::config_value<uint32_t>(ctx.config(), "horizon", 100)),
+      noise_std_(odekit::config_value<double>(ctx.config(), "noise_std", 0.125)) {
+  if (horizon_ == 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "navigation: horizon must be at least 1");
+  if (!(noise_std_ >= 0.0)) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "navigation: noise_std must be >= 0");
+  // Walls [80,100] x [0,40] and [80,100] x [45,150]; the slit is y in (40, 45). The boxes are
+  // 2 units thick in z around the plane z = 0 the point moves in.
+  walls_[0] = odekit::add_static_box(world_, {20, 40, 2}, {90, 20, 0}, 1.0);
+  walls_[1] = odekit::add_static_box(world_, {20, 105, 2}, {90, 97.5, 0}, 1.0);
+}
+
+sdk::EnvSpec Navigation::spec() const {
+  sdk::EnvSpec s;
+  s.obs_dim = 2;
+  s.act_dim = 2;
+  s.horizon = horizon_;
+  s.act_low = {-1.0f, -1.0f};
+  s.act_high = {1.0f, 1.0f};
+  s.reward_levels = {kCollisionReward, -1.0f, 0.0f};
+  s.level_terminal = {1, 0, 1};
+  s.level_success = {0, 0, 1};
+  s.has_demonstrator = true;
+  s.control_dt = 0.0;  // not a physical time step
+  return s;
+}
+
+bool Navigation::in_wall(double x, double y) const {
+  // dGeomBoxPointDepth is > 0 strictly inside, 0 on the surface, < 0 outside.
+  return dGeomBoxPointDepth(walls_[0], x, y, 0) > 0 || dGeomBoxPointDepth(walls_[1], x, y, 0) > 0;
+}
+
+void Navigation::reset(uint64_t seed, std::span<float> obs) {
+  rng_.reseed(seed);
+  odekit::World::reseed(seed);
+  x_ = kStartX + rng_.normal();
+  y_ = kStartY + rng_.normal();
+  steps_ = 0;
+  started_ = true;
+  done_ = false;
+  observe(obs);
+}
+
+sdk::StepResult Navigation::step(std::span<const float> act, std::span<float> next_obs) {
+  if (!started_) throw sdk::Error(SIGLAB_E_BAD_STATE, "navigation: step before reset");
+  if (done_) throw sdk::Error(SIGLAB_E_BAD_STATE, "navigation: step after the episode ended");
+  const double ax = std::clamp(static_cast<double>(act[0]), -1.0, 1.0);
+  const double ay = std::clamp(static_cast<double>(act[1]), -1.0, 1.0);
+  const double nx = rng_.normal(), ny = rng_.normal();
+  x_ = std::clamp(x_ + kMaxStep * ax + noise_std_ * nx, 0.0, kWidth);
+  y_ = std::clamp(y_ + kMaxStep * ay + noise_std_ * ny, 0.0, kHeight);
+  ++steps_;
+  sdk::StepResult r;
+  if (in_wall(x_, y_)) {
+    r.reward = kCollisionReward;
+    r.terminated = true;
+  } else if (std::hypot(x_ - kGoalX, y_ - kGoalY) < kGoalRadius) {
+    r.reward = 0.0f;
+    r.terminated = true;
+    r.success = true;
+  } else {
+    r.reward = -1.0f;
+  }
+  r.truncated = !r.terminated && steps_ >= horizon_;
+  done_ = r.terminated || r.truncated;
+  observe(next_obs);
+  return r;
+}
+
+void Navigation::demo_act(std::span<float> act) {
+  if (!started_) throw sdk::Error(SIGLAB_E_BAD_STATE, "navigation: demo_act before reset");
+  // MCAC's spb_expert: line up with the slit from its left, pass it, then head for the goal.
+  double wx = kGoalX, wy = kGoalY;
+  if (x_ < 101.0) {
+    wx = (y_ > 40.0 && y_ < 45.0) ? 105.0 : 78.0;
+    wy = 42.5;
+  }
+  double ax = (wx - x_) / 2.0, ay = (wy - y_) / 2.0;
+  const double m = std::max(std::abs(ax), std::abs(ay));
+  if (m > 0) {
+    ax /= m;
+    ay /= m;
+  }
+  act[0] = static_cast<float>(ax);
+  act[1] = static_cast<float>(ay);
+}
+
+void Navigation::set_position(double x, double y) {
+  x_ = x;
+  y_ = y;
+}
+
+void Navigation::observe(std::span<float> obs) const {
+  obs[0] = static_cast<float>(x_ / kWidth);
+  obs[1] = static_cast<float>(y_ / kHeight);
+}
+
+static_assert(std::is_trivially_copyable_v<sdk::Rng>, "the RNG is saved as raw bytes");
+
+std::vector<uint8_t> Navigation::save_state() const {
+  State s{x_, y_, steps_, started_, done_, rng_};
+  std::vector<uint8_t> bytes(sizeof s);
+  std::memcpy(bytes.data(), static_cast<const void*>(&s), sizeof s);
+  return bytes;
+}
+
+void Navigation::load_state(std::span<const uint8_t> bytes) {
+  if (bytes.size() != sizeof(State)) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: wrong size");
+  State s{0, 0, 0, 0, 0, sdk::Rng(0)};
+  std::memcpy(static_cast<void*>(&s), bytes.data(), sizeof s);
+  if (!std::isfinite(s.x) || !std::isfinite(s.y))
+    throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: non-finite position");
+  x_ = std::clamp(s.x, 0.0, kWidth);
+  y_ = std::clamp(s.y, 0.0, kHeight);
+  steps_ = s.steps;
+  started_ = s.started != 0;
+  done_ = s.done != 0;
+  rng_ = s.rng;
+}
+
+}  // namespace siglab::envs

@@ -1,0 +1,70 @@
+// Navigation: a point mass crosses a wall through a 5-unit slit to reach a goal (MCAC's
+// SlitPointBot, spec/tasks.md). The walls are ODE box geoms; the point's motion is the task's own
+// kinematic update, so no physics step runs. State (x, y) in the box [0,180] x [0,150].
+#pragma once
+
+#include <odekit/world.hpp>
+
+#include <siglab/sdk/components.hpp>
+#include <siglab/sdk/random.hpp>
+
+namespace siglab::envs {
+
+class Navigation final : public sdk::Env {
+ public:
+  static constexpr const char* name = "navigation";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "Point mass through a slit to a goal (MCAC Navigation): obs 2, act 2, horizon 100, rewards {-100,-1,0}";
+  static constexpr const char* config_schema = R"({
+    "type": "object", "additionalProperties": false,
+    "properties": {
+      "horizon": {"type": "integer", "default": 100, "minimum": 1, "maximum": 100000,
+                  "description": "steps until the episode is truncated"},
+      "noise_std": {"type": "number", "default": 0.125, "minimum": 0, "maximum": 10,
+                    "description": "std of the Gaussian process noise added to each step [world units]"}
+    }})";
+
+  // World geometry (world units).
+  static constexpr double kWidth = 180.0, kHeight = 150.0;
+  static constexpr double kMaxStep = 3.0;  // world units per unit action
+  static constexpr double kGoalX = 160.0, kGoalY = 75.0, kGoalRadius = 3.0;
+  static constexpr double kStartX = 20.0, kStartY = 75.0;
+  static constexpr float kCollisionReward = -100.0f;
+
+  explicit Navigation(const sdk::Context& ctx);
+
+  sdk::EnvSpec spec() const override;
+  void reset(uint64_t seed, std::span<float> obs) override;
+  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
+  void demo_act(std::span<float> act) override;
+  std::vector<uint8_t> save_state() const override;
+  void load_state(std::span<const uint8_t> bytes) override;
+
+  // True if (x, y) is strictly inside a wall (ODE box point depth > 0).
+  bool in_wall(double x, double y) const;
+  // Places the point (tests); the episode continues from there.
+  void set_position(double x, double y);
+  double x() const { return x_; }
+  double y() const { return y_; }
+
+ private:
+  struct State {
+    double x, y;
+    uint32_t steps;
+    uint8_t started, done;
+    sdk::Rng rng;
+  };
+  void observe(std::span<float> obs) const;
+
+  uint32_t horizon_;
+  double noise_std_;
+  odekit::World world_;  // holds the two wall geoms; never stepped
+  dGeomID walls_[2];
+  sdk::Rng rng_;
+  double x_ = 0.0, y_ = 0.0;
+  uint32_t steps_ = 0;
+  bool started_ = false, done_ = false;
+};
+
+}  // namespace siglab::envs

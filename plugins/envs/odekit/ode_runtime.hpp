@@ -1,0 +1,44 @@
+// odekit: process- and thread-level ODE set-up, and ODE's error hooks routed into siglab errors.
+//
+// ODE keeps a few things process-global (odedevs/ode: ode/src/error.cpp, odeinit.cpp, misc.cpp):
+// the init counter, the error/debug/message handlers and the dRand seed. This file owns the first
+// two; the seed is reset by World::reseed at every episode reset.
+#pragma once
+
+#include <siglab/sdk/context.hpp>
+
+#include <cstdint>
+
+namespace odekit {
+
+// Initialises ODE once per plugin library (dInitODE2, guarded by std::call_once; ODE counts the
+// calls, so several plugins in one process are fine) and makes sure the calling thread has its
+// ODE data (dAllocateODEDataForThread, once per thread). Also (re)installs the handlers below.
+// Cheap after the first call: call it at the start of every entry point that touches ODE.
+void ensure_ode();
+
+// Installs handlers that turn ODE errors and debug assertions into siglab::sdk::Error (status
+// SIGLAB_E_INTERNAL) instead of ODE's default abort(), and forward ODE messages (warnings such as
+// "LCP internal error") to the current log sink. ODE's handlers are process-global and the last
+// plugin to install wins, so ensure_ode() reinstalls them on every call.
+void install_handlers();
+
+// Where ODE messages go on this thread while a scope is alive (nullptr: stderr).
+class MessageScope {
+ public:
+  explicit MessageScope(const siglab::sdk::Host* host);
+  ~MessageScope();
+  MessageScope(const MessageScope&) = delete;
+  MessageScope& operator=(const MessageScope&) = delete;
+
+ private:
+  const siglab::sdk::Host* previous_;
+};
+
+// Number of ODE messages seen on this thread (tests and diagnostics).
+uint64_t message_count();
+
+// ODE's configuration string, e.g. "ODE ODE_EXT_trimesh ... ODE_double_precision".
+const char* configuration();
+
+}  // namespace odekit

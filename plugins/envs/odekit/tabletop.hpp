@@ -1,0 +1,31 @@
+// odekit: what the table-top tasks (Extraction, Push) share: the scene frame, the control step of
+// the position-controlled gripper, and the 27-value observation layout.
+//
+// Scene frame: z up, table top at z = 0, walls around the table; the gripper approaches along -y.
+#pragma once
+
+#include "odekit/gripper.hpp"
+
+#include <span>
+
+namespace odekit {
+
+// Table top z = 0, spanning [-half_x, half_x] x [-half_y, half_y], walls of `wall_height` on its
+// edges. Table and walls get friction `mu` (pairs use the larger of the two coefficients, so a
+// low value here lets the blocks' own coefficient decide).
+void add_table_with_walls(World& world, double half_x, double half_y, double wall_height, double mu);
+
+// One control step of `substeps` physics steps of `dt`: the palm target moves linearly from
+// `from` to `to` (as MuJoCo's interpolated position servos did in the original tasks), and the
+// kinematic palm lands exactly on each intermediate point.
+void run_control_step(World& world, Gripper& gripper, const Vec3& from, const Vec3& to, int substeps, double dt);
+
+// Observation: gripper [x, y, z, yaw, finger0, finger1] relative to its start (yaw is always 0:
+// the palm does not turn; fingers are closing travel in m), then [x, y, z, qw, qx, qy, qz] of each
+// block in the world frame. out.size() must be 6 + 7 * blocks.size().
+void write_tabletop_obs(const Gripper& gripper, std::span<const Box> blocks, std::span<float> out);
+
+// Clips v to [lo, hi] per coordinate.
+Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi);
+
+}  // namespace odekit

@@ -1,0 +1,90 @@
+#include "odekit/world.hpp"
+
+#include "odekit/ode_runtime.hpp"
+
+#include <algorithm>
+
+namespace odekit {
+
+World::World(const WorldParams& params, const siglab::sdk::Host* host) : params_(params), host_(host) {
+  ensure_ode();
+  // Each world gets its own self-threaded implementation: with ODE's single global default,
+  // two worlds stepping in two threads abort in ReleaseAJob (measured; see DESIGN.md).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  world_ = dWorldCreate();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
+  dWorldSetGravity(world_, 0, 0, params_.gravity);
+  dWorldSetCFM(world_, params_.cfm);
+  dWorldSetERP(world_, params_.erp);
+  dWorldSetContactSurfaceLayer(world_, params_.surface_layer);
+  dWorldSetContactMaxCorrectingVel(world_, params_.max_correcting_vel);
+  dWorldSetQuickStepNumIterations(world_, params_.quickstep_iterations);
+  dWorldSetAutoDisableFlag(world_, 0);  // sleeping bodies would change trajectories
+  space_ = dSimpleSpaceCreate(nullptr);  // a handful of geoms: the O(n^2) space is the fastest
+  contacts_ = dJointGroupCreate(0);
+}
+
+World::~World() {
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);  // destroys the geoms it holds (cleanup mode is on by default)
+  dWorldDestroy(world_);  // destroys the bodies and joints
+  dThreadingFreeImplementation(threading_);
+}
+
+void World::register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu) {
+  surfaces_.push_back(Surface{mu});
+  dGeomSetData(geom, &surfaces_.back());
+  dGeomSetCategoryBits(geom, category);
+  dGeomSetCollideBits(geom, collides);
+}
+
+void World::near_callback(void* data, dGeomID a, dGeomID b) {
+  auto* self = static_cast<World*>(data);
+  const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+  if (!ba && !bb) return;
+  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  // Both sides must accept the pair (dSpaceCollide passes a pair if either side accepts it).
+  if (!(dGeomGetCategoryBits(a) & dGeomGetCollideBits(b)) || !(dGeomGetCategoryBits(b) & dGeomGetCollideBits(a)))
+    return;
+  const ContactParams& cp = self->params_.contact;
+  dContact contact[8];
+  const int max = std::clamp(cp.max_contacts, 1, 8);
+  const int n = dCollide(a, b, max, &contact[0].geom, sizeof(dContact));
+  if (n == 0) return;
+  const auto* sa = static_cast<const Surface*>(dGeomGetData(a));
+  const auto* sb = static_cast<const Surface*>(dGeomGetData(b));
+  const double mu = std::max(sa ? sa->mu : 1.0, sb ? sb->mu : 1.0);
+  for (int i = 0; i < n; ++i) {
+    dSurfaceParameters& s = contact[i].surface;
+    s.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
+    s.mu = mu;
+    s.soft_cfm = cp.soft_cfm;
+    s.soft_erp = cp.soft_erp;
+    dJointID j = dJointCreateContact(self->world_, self->contacts_, &contact[i]);
+    dJointAttach(j, ba, bb);
+  }
+  self->last_contacts_ += n;
+}
+
+void World::step(double dt) {
+  if (broken_) throw siglab::sdk::Error(SIGLAB_E_BAD_STATE, "the ODE world failed earlier; reset the episode");
+  ensure_ode();
+  MessageScope messages(host_);
+  try {
+    last_contacts_ = 0;
+    dSpaceCollide(space_, this, &near_callback);
+    const int ok = params_.solver == Solver::kStep ? dWorldStep(world_, dt) : dWorldQuickStep(world_, dt);
+    dJointGroupEmpty(contacts_);
+    if (!ok) throw siglab::sdk::Error(SIGLAB_E_INTERNAL, "ODE step failed (out of memory)");
+  } catch (...) {
+    broken_ = true;
+    throw;
+  }
+}
+
+void World::reseed(uint64_t seed) {
+  ensure_ode();
+  dRandSetSeed(static_cast<unsigned long>(seed ^ (seed >> 32)));
+}
+
+}  // namespace odekit

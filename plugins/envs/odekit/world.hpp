@@ -1,0 +1,90 @@
+// odekit: one ODE world with its collision space, contact group and threading implementation,
+// owned RAII-style by one env instance. Reset an episode by building a new World (a few us).
+//
+// Collision filtering uses ODE's category/collide bits (checked inside dSpaceCollide): every geom
+// gets one Category and the set it collides with. Contact surfaces come from per-geom Surface
+// records: mu = max(mu1, mu2) (MuJoCo's rule), mode dContactApprox1 | dContactSoftCFM |
+// dContactSoftERP, so mu is a Coulomb coefficient and not a force in newtons (ode/src/joints/
+// contact.cpp).
+#pragma once
+
+#include <siglab/sdk/context.hpp>
+
+#include <ode/ode.h>
+
+#include <cstdint>
+#include <deque>
+
+namespace odekit {
+
+// Collision categories (bit masks for dGeomSetCategoryBits).
+enum Category : unsigned long {
+  kStatic = 1u << 0,   // table, walls: geoms without a body
+  kGripper = 1u << 1,  // palm and fingers: never collide with static geoms or each other
+  kObject = 1u << 2,   // free blocks: collide with everything
+};
+
+enum class Solver { kStep, kQuickStep };
+
+struct ContactParams {
+  double soft_cfm = 1e-4;  // contact softness (constraint force mixing)
+  double soft_erp = 0.2;   // fraction of penetration corrected per step
+  int max_contacts = 4;    // per geom pair (at most 8)
+};
+
+struct WorldParams {
+  double gravity = -9.81;            // along z [m/s^2]
+  double cfm = 1e-5;                 // global constraint force mixing
+  double erp = 0.2;                  // global error reduction
+  double surface_layer = 0.001;      // allowed penetration [m]
+  double max_correcting_vel = 1.0;   // cap on the penetration-resolving speed [m/s]
+  Solver solver = Solver::kStep;     // dWorldStep: bit-identical and fast for tens of rows
+  int quickstep_iterations = 20;     // only for Solver::kQuickStep
+  ContactParams contact;
+};
+
+// Per-geom contact properties, reached through dGeomGetData.
+struct Surface {
+  double mu = 1.0;  // Coulomb friction coefficient
+};
+
+class World {
+ public:
+  explicit World(const WorldParams& params = {}, const siglab::sdk::Host* host = nullptr);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  dWorldID id() const { return world_; }
+  dSpaceID space() const { return space_; }
+  const WorldParams& params() const { return params_; }
+
+  // Gives geom its collision category, the categories it collides with, and friction.
+  void register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu);
+
+  // One physics step: collide, solve (dWorldStep or dWorldQuickStep), drop the contacts.
+  // An ODE error thrown from inside marks the world broken and propagates.
+  void step(double dt);
+  // Contacts made in the last step (diagnostics).
+  int last_contacts() const { return last_contacts_; }
+  bool broken() const { return broken_; }
+
+  // Sets ODE's process-global dRand seed (used by dWorldQuickStep's constraint shuffling). Call
+  // at every reset; dWorldStep itself draws nothing.
+  static void reseed(uint64_t seed);
+
+ private:
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+
+  WorldParams params_;
+  const siglab::sdk::Host* host_;
+  dThreadingImplementationID threading_ = nullptr;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  std::deque<Surface> surfaces_;  // stable addresses for dGeomSetData
+  int last_contacts_ = 0;
+  bool broken_ = false;
+};
+
+}  // namespace odekit

@@ -1,0 +1,154 @@
+#include "push.hpp"
+
+#include <odekit/config.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace siglab::envs {
+namespace {
+
+constexpr double kLimit = 0.4;  // palm target within +-0.4 of its start in x and y
+constexpr double kNoise = 0.004, kAlignTol = 1e-3, kPushUntil = 0.1, kRetractTipY = 0.04;
+// Settling: the blocks start 3 cm into each other (as in the original); the overlap is resolved
+// with a low correcting speed so they part gently, then they rest.
+constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.05;
+
+}  // namespace
+
+Push::Push(const sdk::Context& ctx)
+    : host_(ctx.host()),
+      horizon_(odekit::config_value<uint32_t>(ctx.config(), "horizon", 150)),
+      substeps_(odekit::config_value<int>(ctx.config(), "substeps", 20)),
+      dt_(odekit::config_value<double>(ctx.config(), "physics_dt", 0.005)) {
+  if (horizon_ == 0 || substeps_ < 1 || !(dt_ > 0))
+    throw sdk::Error(SIGLAB_E_BAD_CONFIG, "push: horizon, substeps and physics_dt must be positive");
+}
+
+Push::~Push() {
+  gripper_.reset();
+  world_.reset();
+}
+
+sdk::EnvSpec Push::spec() const {
+  sdk::EnvSpec s;
+  s.obs_dim = 27;
+  s.act_dim = 2;
+  s.horizon = horizon_;
+  s.act_low.assign(2, -1.0f);
+  s.act_high.assign(2, 1.0f);
+  s.reward_levels = {-3.0f, -2.0f, -1.0f, 0.0f};
+  s.level_terminal = {0, 0, 0, 1};
+  s.level_success = {0, 0, 0, 1};
+  s.has_demonstrator = true;
+  s.control_dt = substeps_ * dt_;
+  return s;
+}
+
+void Push::build_scene(const odekit::WorldParams& params) {
+  gripper_.reset();
+  world_ = std::make_unique<odekit::World>(params, &host_);
+  odekit::add_table_with_walls(*world_, 0.6, 0.45, 0.1, 0.0);
+  for (int i = 0; i < 3; ++i)
+    blocks_[i] = odekit::add_box(*world_, kBlockSize, kBlockMass, {kBlockX[i], kBlockY, 0.5 * kBlockSize[2]}, kBlockMu);
+  odekit::GripperParams g;
+  g.start = kPalmStart;
+  g.finger_size = {0.02, kFingerLength, 0.04};
+  g.finger_offset_y = kFingerOffsetY;
+  g.open_gap = 0.02;
+  g.travel = 0.0;
+  g.movable_fingers = false;
+  g.mu = 0.0;
+  gripper_ = std::make_unique<odekit::Gripper>(*world_, g);
+}
+
+void Push::reset(uint64_t seed, std::span<float> obs) {
+  rng_.reseed(seed);
+  odekit::World::reseed(seed);
+  // The reset is deterministic, so the settling phase runs once per instance and its result is
+  // cached. dWorldStep keeps no state between steps but the bodies', so a fresh world given the
+  // settled body states continues exactly as the settling world would have.
+  if (!settled_) {
+    odekit::WorldParams settle;
+    settle.max_correcting_vel = kSettleCorrectingVel;
+    build_scene(settle);
+    for (int k = 0; k < static_cast<int>(kSettleTime / kSettleDt); ++k) {
+      gripper_->drive(kPalmStart, kSettleDt);
+      world_->step(kSettleDt);
+    }
+    std::array<odekit::BodyState, 3> s;
+    for (int i = 0; i < 3; ++i) s[i] = odekit::body_state(blocks_[i].body);
+    settled_ = s;
+  }
+  build_scene(odekit::WorldParams{});
+  for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, (*settled_)[i]);
+  target_ = kPalmStart;
+  steps_ = 0;
+  expert_block_ = 0;
+  done_ = false;
+  observe(obs);
+}
+
+void Push::require_running(const char* what) const {
+  if (!world_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("push: ") + what + " before reset");
+  if (done_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("push: ") + what + " after the episode ended");
+}
+
+bool Push::block_done(const odekit::Vec3& p) { return std::abs(p[1]) > 0.075 && std::abs(p[0]) < 0.2; }
+
+int Push::blocks_done() const {
+  int n = 0;
+  for (const auto& b : blocks_) n += block_done(odekit::position(b.body)) ? 1 : 0;
+  return n;
+}
+
+double Push::tip_y() const { return gripper_->palm()[1] + kFingerOffsetY - 0.5 * kFingerLength; }
+
+sdk::StepResult Push::step(std::span<const float> act, std::span<float> next_obs) {
+  require_running("step");
+  const double ax = std::clamp(static_cast<double>(act[0]), -1.0, 1.0);
+  const double ay = std::clamp(static_cast<double>(act[1]), -1.0, 1.0);
+  const odekit::Vec3 lo{kPalmStart[0] - kLimit, kPalmStart[1] - kLimit, kPalmStart[2]};
+  const odekit::Vec3 hi{kPalmStart[0] + kLimit, kPalmStart[1] + kLimit, kPalmStart[2]};
+  const odekit::Vec3 next =
+      odekit::clip({target_[0] + kMoveScale * ax, target_[1] + kMoveScale * ay, target_[2]}, lo, hi);
+  odekit::run_control_step(*world_, *gripper_, target_, next, substeps_, dt_);
+  target_ = next;
+  ++steps_;
+  bool finite = gripper_->finite();
+  for (const auto& b : blocks_) finite = finite && odekit::finite_state(b.body);
+  if (!finite) {
+    done_ = true;
+    throw sdk::Error(SIGLAB_E_NUMERIC, "push: the simulation diverged (non-finite state); reset the episode");
+  }
+  observe(next_obs);
+  const int n = blocks_done();
+  sdk::StepResult r;
+  r.success = n == 3;
+  r.reward = static_cast<float>(n - 3);
+  r.terminated = r.success;
+  r.truncated = !r.terminated && steps_ >= horizon_;
+  done_ = r.terminated || r.truncated;
+  return r;
+}
+
+void Push::demo_act(std::span<float> act) {
+  require_running("demo_act");
+  // MCAC's expert: for each block in order, line up in x, push toward -y until |y| >= 0.1,
+  // retract, go on to the next block.
+  double u[2] = {0, 0};
+  if (expert_block_ < 3) {
+    const odekit::Vec3 b = odekit::position(blocks_[expert_block_].body);
+    const double dx = b[0] - gripper_->palm()[0];
+    if (std::abs(dx) > kAlignTol) u[0] = dx;
+    else if (std::abs(b[1]) < kPushUntil) u[1] = -kMoveScale;
+    else if (tip_y() < kRetractTipY) u[1] = kMoveScale;
+    else ++expert_block_;
+  }
+  for (int i = 0; i < 2; ++i)
+    act[i] = static_cast<float>(std::clamp((u[i] + rng_.normal(0.0, kNoise)) / kMoveScale, -1.0, 1.0));
+}
+
+void Push::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }
+
+}  // namespace siglab::envs

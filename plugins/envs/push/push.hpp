@@ -1,0 +1,80 @@
+// Push: push three blocks off the line, one after the other, with a planar pusher (MCAC's Push
+// with the "denser" -3..0 reward, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
+#pragma once
+
+#include <odekit/tabletop.hpp>
+
+#include <siglab/sdk/components.hpp>
+#include <siglab/sdk/random.hpp>
+
+#include <array>
+#include <memory>
+#include <optional>
+
+namespace siglab::envs {
+
+class Push final : public sdk::Env {
+ public:
+  static constexpr const char* name = "push";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "Push three blocks off the line in order (MCAC Push) on ODE: obs 27, act 2, horizon 150, rewards {-3,-2,-1,0}";
+  static constexpr const char* config_schema = R"({
+    "type": "object", "additionalProperties": false,
+    "properties": {
+      "horizon": {"type": "integer", "default": 150, "minimum": 1, "maximum": 100000,
+                  "description": "steps until the episode is truncated"},
+      "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
+                   "description": "physics steps per env step"},
+      "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
+                     "description": "physics step [s]; control_dt = substeps * physics_dt"}
+    }})";
+
+  // Geometry [m] (world frame: table top at z = 0, pushing along -y).
+  static constexpr std::array<double, 3> kBlockSize{0.08, 0.08, 0.12};
+  static constexpr double kBlockMass = 0.5, kBlockMu = 0.6;
+  static constexpr std::array<double, 3> kBlockX{-0.05, 0.0, 0.05};
+  static constexpr double kBlockY = -0.03;
+  static constexpr std::array<double, 3> kPalmStart{0.0, 0.3, 0.05};
+  static constexpr double kFingerOffsetY = -0.08, kFingerLength = 0.2;
+  static constexpr double kMoveScale = 0.05;  // action units [m]
+
+  explicit Push(const sdk::Context& ctx);
+  ~Push() override;
+
+  sdk::EnvSpec spec() const override;
+  void reset(uint64_t seed, std::span<float> obs) override;
+  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
+  void demo_act(std::span<float> act) override;
+
+  // A block counts as done when |y| > 0.075 and |x| < 0.2.
+  static bool block_done(const odekit::Vec3& p);
+  int blocks_done() const;
+  // y of the pusher's front end (its -y tip), world frame.
+  double tip_y() const;
+
+  odekit::World& world() { return *world_; }
+  odekit::Gripper& gripper() { return *gripper_; }
+  const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
+
+ private:
+  void build_scene(const odekit::WorldParams& params);
+  void observe(std::span<float> obs) const;
+  void require_running(const char* what) const;
+
+  sdk::Host host_;
+  uint32_t horizon_;
+  int substeps_;
+  double dt_;
+  sdk::Rng rng_;
+  std::unique_ptr<odekit::World> world_;
+  std::unique_ptr<odekit::Gripper> gripper_;
+  std::array<odekit::Box, 3> blocks_{};
+  std::optional<std::array<odekit::BodyState, 3>> settled_;  // the blocks after the settling phase
+  odekit::Vec3 target_{};
+  uint32_t steps_ = 0;
+  int expert_block_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace siglab::envs
