@@ -2,7 +2,7 @@
 // on the calling thread only. Random policy: uniform actions in [-1,1]; resets are counted in
 // the time. Prints one line per task.
 //
-//   siglab_bench_envs [--steps N] [--policy random|demo] [task ...]   (tasks: navigation extraction push)
+//   siglab_bench_envs [--steps N] [--policy random|demo] [--config JSON] [task ...]   (tasks: navigation extraction push)
 #include "extraction.hpp"
 #include "navigation.hpp"
 #include "push.hpp"
@@ -23,11 +23,11 @@ struct Figures {
   uint64_t steps, episodes, successes;
 };
 
-Figures run(const siglab_env_api* api, uint64_t steps, bool demo) {
+Figures run(const siglab_env_api* api, uint64_t steps, bool demo, const char* config) {
   siglab_create_args args{};
   args.struct_size = sizeof args;
   args.abi_version = SIGLAB_ABI_VERSION;
-  args.config_json = "{}";
+  args.config_json = config;
   char error[256] = "";
   args.error = error;
   args.error_capacity = sizeof error;
@@ -70,9 +70,11 @@ Figures run(const siglab_env_api* api, uint64_t steps, bool demo) {
 int main(int argc, char** argv) {
   uint64_t steps = 0;
   bool demo = false;
+  const char* config = "{}";
   std::vector<std::string> tasks;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--config") && i + 1 < argc) config = argv[++i];
     else if (!std::strcmp(argv[i], "--policy") && i + 1 < argc) demo = !std::strcmp(argv[++i], "demo");
     else tasks.emplace_back(argv[i]);
   }
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown task %s\n", t.c_str());
       return 2;
     }
-    const Figures f = run(api, n, demo);
+    const Figures f = run(api, n, demo, config);
     std::printf("%-10s %-6s %10.0f steps/s  (%llu steps, %llu episodes ended, %llu successes)\n", t.c_str(),
                 demo ? "demo" : "random", f.steps_per_s, (unsigned long long)f.steps,
                 (unsigned long long)f.episodes, (unsigned long long)f.successes);

@@ -24,6 +24,12 @@ Extraction::Extraction(const sdk::Context& ctx)
       finger_force_(odekit::config_value<double>(ctx.config(), "finger_force", 20.0)) {
   if (horizon_ == 0 || substeps_ < 1 || !(dt_ > 0) || !(finger_force_ > 0))
     throw sdk::Error(SIGLAB_E_BAD_CONFIG, "extraction: horizon, substeps, physics_dt and finger_force must be positive");
+  const int iterations = odekit::config_value<int>(ctx.config(), "quickstep_iterations", 0);
+  if (iterations < 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "extraction: quickstep_iterations must be >= 0");
+  if (iterations > 0) {
+    world_params_.solver = odekit::Solver::kQuickStep;
+    world_params_.quickstep_iterations = iterations;
+  }
 }
 
 Extraction::~Extraction() {
@@ -48,9 +54,9 @@ sdk::EnvSpec Extraction::spec() const {
 
 void Extraction::reset(uint64_t seed, std::span<float> obs) {
   rng_.reseed(seed);
-  odekit::World::reseed(seed);
   gripper_.reset();
-  world_ = std::make_unique<odekit::World>(odekit::WorldParams{}, &host_);
+  world_ = std::make_unique<odekit::World>(world_params_, &host_);
+  world_->seed_rand(seed);
   odekit::add_table_with_walls(*world_, 0.6, 0.45, 0.1, 0.1);
   // The row stands across y at a uniform offset; the red block's x is N(0, 0.05^2) and its
   // neighbours stand kSpacing either side of it (2 cm gaps: the fingers fit between).

@@ -27,6 +27,8 @@ class Extraction final : public sdk::Env {
                    "description": "physics steps per env step"},
       "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
                      "description": "physics step [s]; control_dt = substeps * physics_dt"},
+      "quickstep_iterations": {"type": "integer", "default": 0, "minimum": 0, "maximum": 1000,
+                               "description": "0: dWorldStep (direct solver, default); n > 0: dWorldQuickStep with n iterations"},
       "finger_force": {"type": "number", "default": 20.0, "minimum": 1, "maximum": 200,
                        "description": "force limit of each finger's slider motor [N]"}
     }})";
@@ -64,6 +66,7 @@ class Extraction final : public sdk::Env {
   int substeps_;
   double dt_;
   double finger_force_;
+  odekit::WorldParams world_params_;
   sdk::Rng rng_;
   std::unique_ptr<odekit::World> world_;
   std::unique_ptr<odekit::Gripper> gripper_;

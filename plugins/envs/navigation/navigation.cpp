@@ -43,7 +43,7 @@ bool Navigation::in_wall(double x, double y) const {
 
 void Navigation::reset(uint64_t seed, std::span<float> obs) {
   rng_.reseed(seed);
-  odekit::World::reseed(seed);
+  world_.seed_rand(seed);
   x_ = kStartX + rng_.normal();
   y_ = kStartY + rng_.normal();
   steps_ = 0;

@@ -73,7 +73,14 @@ void World::step(double dt) {
   try {
     last_contacts_ = 0;
     dSpaceCollide(space_, this, &near_callback);
-    const int ok = params_.solver == Solver::kStep ? dWorldStep(world_, dt) : dWorldQuickStep(world_, dt);
+    int ok;
+    if (params_.solver == Solver::kStep) {
+      ok = dWorldStep(world_, dt);
+    } else {
+      dRandSetSeed(rand_seed_);
+      ok = dWorldQuickStep(world_, dt);
+      rand_seed_ = dRandGetSeed();
+    }
     dJointGroupEmpty(contacts_);
     if (!ok) throw siglab::sdk::Error(SIGLAB_E_INTERNAL, "ODE step failed (out of memory)");
   } catch (...) {
@@ -82,9 +89,9 @@ void World::step(double dt) {
   }
 }
 
-void World::reseed(uint64_t seed) {
-  ensure_ode();
-  dRandSetSeed(static_cast<unsigned long>(seed ^ (seed >> 32)));
+void World::seed_rand(uint64_t seed) {
+  rand_seed_ = static_cast<unsigned long>(seed ^ (seed >> 32));
+  dRandSetSeed(rand_seed_);
 }
 
 }  // namespace odekit

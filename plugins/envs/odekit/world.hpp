@@ -69,9 +69,12 @@ class World {
   int last_contacts() const { return last_contacts_; }
   bool broken() const { return broken_; }
 
-  // Sets ODE's process-global dRand seed (used by dWorldQuickStep's constraint shuffling). Call
-  // at every reset; dWorldStep itself draws nothing.
-  static void reseed(uint64_t seed);
+  // Seeds the dRand stream dWorldQuickStep draws from to shuffle constraints (dWorldStep draws
+  // nothing). ODE's seed is process-global, so the world keeps its own copy and swaps it in
+  // around each QuickStep: instances stepped alternately on one thread then do not disturb each
+  // other. Concurrent QuickStep worlds in several threads still race on it (use dWorldStep).
+  // Call at every reset; it also sets ODE's global seed.
+  void seed_rand(uint64_t seed);
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);
@@ -83,6 +86,7 @@ class World {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::deque<Surface> surfaces_;  // stable addresses for dGeomSetData
+  unsigned long rand_seed_ = 0;
   int last_contacts_ = 0;
   bool broken_ = false;
 };

@@ -11,8 +11,10 @@ namespace {
 constexpr double kLimit = 0.4;  // palm target within +-0.4 of its start in x and y
 constexpr double kNoise = 0.004, kAlignTol = 1e-3, kPushUntil = 0.1, kRetractTipY = 0.04;
 // Settling: the blocks start 3 cm into each other (as in the original); the overlap is resolved
-// with a low correcting speed so they part gently, then they rest.
-constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.05;
+// with a low correcting speed so they part gently, then they rest. Their footprints are inflated
+// by kSettleInflate while settling, so they come to rest about 2 mm apart rather than in resting
+// contact: each block then stays its own ODE island until pushed (dWorldStep ran 5x faster).
+constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.05, kSettleInflate = 0.003;
 
 }  // namespace
 
@@ -23,6 +25,12 @@ Push::Push(const sdk::Context& ctx)
       dt_(odekit::config_value<double>(ctx.config(), "physics_dt", 0.005)) {
   if (horizon_ == 0 || substeps_ < 1 || !(dt_ > 0))
     throw sdk::Error(SIGLAB_E_BAD_CONFIG, "push: horizon, substeps and physics_dt must be positive");
+  const int iterations = odekit::config_value<int>(ctx.config(), "quickstep_iterations", 0);
+  if (iterations < 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "push: quickstep_iterations must be >= 0");
+  if (iterations > 0) {
+    world_params_.solver = odekit::Solver::kQuickStep;
+    world_params_.quickstep_iterations = iterations;
+  }
 }
 
 Push::~Push() {
@@ -45,12 +53,13 @@ sdk::EnvSpec Push::spec() const {
   return s;
 }
 
-void Push::build_scene(const odekit::WorldParams& params) {
+void Push::build_scene(const odekit::WorldParams& params, double inflate) {
   gripper_.reset();
   world_ = std::make_unique<odekit::World>(params, &host_);
   odekit::add_table_with_walls(*world_, 0.6, 0.45, 0.1, 0.0);
   for (int i = 0; i < 3; ++i)
-    blocks_[i] = odekit::add_box(*world_, kBlockSize, kBlockMass, {kBlockX[i], kBlockY, 0.5 * kBlockSize[2]}, kBlockMu);
+    blocks_[i] = odekit::add_box(*world_, {kBlockSize[0] + inflate, kBlockSize[1] + inflate, kBlockSize[2]}, kBlockMass,
+                                 {kBlockX[i], kBlockY, 0.5 * kBlockSize[2]}, kBlockMu);
   odekit::GripperParams g;
   g.start = kPalmStart;
   g.finger_size = {0.02, kFingerLength, 0.04};
@@ -64,14 +73,13 @@ void Push::build_scene(const odekit::WorldParams& params) {
 
 void Push::reset(uint64_t seed, std::span<float> obs) {
   rng_.reseed(seed);
-  odekit::World::reseed(seed);
   // The reset is deterministic, so the settling phase runs once per instance and its result is
   // cached. dWorldStep keeps no state between steps but the bodies', so a fresh world given the
   // settled body states continues exactly as the settling world would have.
   if (!settled_) {
-    odekit::WorldParams settle;
+    odekit::WorldParams settle;  // always dWorldStep: the cache must not depend on a seed
     settle.max_correcting_vel = kSettleCorrectingVel;
-    build_scene(settle);
+    build_scene(settle, kSettleInflate);
     for (int k = 0; k < static_cast<int>(kSettleTime / kSettleDt); ++k) {
       gripper_->drive(kPalmStart, kSettleDt);
       world_->step(kSettleDt);
@@ -80,7 +88,8 @@ void Push::reset(uint64_t seed, std::span<float> obs) {
     for (int i = 0; i < 3; ++i) s[i] = odekit::body_state(blocks_[i].body);
     settled_ = s;
   }
-  build_scene(odekit::WorldParams{});
+  build_scene(world_params_, 0.0);
+  world_->seed_rand(seed);
   for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, (*settled_)[i]);
   target_ = kPalmStart;
   steps_ = 0;

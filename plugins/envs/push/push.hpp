@@ -27,7 +27,9 @@ class Push final : public sdk::Env {
       "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
                    "description": "physics steps per env step"},
       "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
-                     "description": "physics step [s]; control_dt = substeps * physics_dt"}
+                     "description": "physics step [s]; control_dt = substeps * physics_dt"},
+      "quickstep_iterations": {"type": "integer", "default": 0, "minimum": 0, "maximum": 1000,
+                               "description": "0: dWorldStep (direct solver, default); n > 0: dWorldQuickStep with n iterations"}
     }})";
 
   // Geometry [m] (world frame: table top at z = 0, pushing along -y).
@@ -58,7 +60,7 @@ class Push final : public sdk::Env {
   const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
 
  private:
-  void build_scene(const odekit::WorldParams& params);
+  void build_scene(const odekit::WorldParams& params, double inflate);
   void observe(std::span<float> obs) const;
   void require_running(const char* what) const;
 
@@ -66,6 +68,7 @@ class Push final : public sdk::Env {
   uint32_t horizon_;
   int substeps_;
   double dt_;
+  odekit::WorldParams world_params_;
   sdk::Rng rng_;
   std::unique_ptr<odekit::World> world_;
   std::unique_ptr<odekit::Gripper> gripper_;
