@@ -13,6 +13,10 @@ constexpr odekit::Vec3 kLow{-0.4, -0.4, -0.05}, kHigh{0.4, 0.4, 0.15};
 // Expert commands [m]: raw, before the N(0, 0.004^2) noise and the division by the action scale.
 constexpr double kNoise = 0.004, kFingerOpen = -0.02, kFingerClose = 0.06, kLiftSpeed = 0.05;
 constexpr double kAlignTol = 0.02, kApproachTol = 0.04, kGripWidth = Extraction::kBlockSize[0] + 0.003;
+// The approach is measured from a point this far behind the jaw centre (the original measured
+// from the gripper origin plus a "jaw length"): with 2 cm moves and the 4 cm tolerance the
+// fingers then stop centred on the block, within +-1 cm.
+constexpr double kApproachRef = 0.03;
 
 }  // namespace
 
@@ -66,7 +70,7 @@ void Extraction::reset(uint64_t seed, std::span<float> obs) {
     blocks_[i] = odekit::add_box(*world_, kBlockSize, kBlockMass, {red_x + (i - 1) * kSpacing, row_y, kRestZ}, kBlockMu);
   odekit::GripperParams g;
   g.start = kPalmStart;
-  g.finger_size = {0.005, 0.08, 0.04};
+  g.finger_size = {0.003, 0.08, 0.04};
   g.finger_offset_y = kJawOffsetY;
   g.open_gap = kOpenGap;
   g.travel = kTravel;
@@ -120,7 +124,7 @@ void Extraction::demo_act(std::span<float> act) {
   // until the jaw is on the block, then lift.
   const odekit::Vec3 jaw = gripper_->jaw_centre();
   const odekit::Vec3 red = odekit::position(blocks_[1].body);
-  const double dx = red[0] - jaw[0], dy = red[1] - jaw[1];
+  const double dx = red[0] - jaw[0], dy = red[1] - (jaw[1] + kApproachRef);
   double u[4] = {0, 0, 0, kFingerOpen};
   if (std::abs(dx) > kAlignTol) {
     u[0] = dx;

@@ -41,7 +41,7 @@ class Extraction final : public sdk::Env {
   static constexpr double kSpacing = 0.05;     // neighbours' centres either side of the red one
   static constexpr std::array<double, 3> kPalmStart{0.0, 0.2, 0.10};
   static constexpr double kJawOffsetY = -0.08;  // finger centres relative to the palm
-  static constexpr double kOpenGap = 0.045, kTravel = 0.02;
+  static constexpr double kOpenGap = 0.047, kTravel = 0.021;
   static constexpr double kMoveScale = 0.02, kFingerScale = 0.1;  // action units [m]
 
   explicit Extraction(const sdk::Context& ctx);
