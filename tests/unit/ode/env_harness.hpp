@@ -1,0 +1,115 @@
+// Test helpers: an env instance held through the SDK's C table, as the host holds one.
+#pragma once
+
+#include <siglab/sdk/plugin.hpp>
+#include <siglab/sdk/random.hpp>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace siglab::test {
+
+class CEnv {
+ public:
+  CEnv(const siglab_env_api* api, const std::string& config = "{}") : api_(api) {
+    siglab_create_args args{};
+    args.struct_size = sizeof args;
+    args.abi_version = SIGLAB_ABI_VERSION;
+    args.config_json = config.c_str();
+    args.seed = 1;
+    char error[512] = "";
+    args.error = error;
+    args.error_capacity = sizeof error;
+    status_ = api_->create(&args, &env_);
+    error_ = error;
+    if (status_ == SIGLAB_OK) {
+      spec_.struct_size = sizeof spec_;
+      api_->get_spec(env_, &spec_);
+      obs.resize(spec_.obs_dim);
+      act.resize(spec_.act_dim);
+    }
+  }
+  ~CEnv() {
+    if (env_) api_->destroy(env_);
+  }
+  CEnv(const CEnv&) = delete;
+  CEnv& operator=(const CEnv&) = delete;
+
+  bool ok() const { return status_ == SIGLAB_OK; }
+  siglab_status create_status() const { return status_; }
+  const std::string& create_error() const { return error_; }
+  const siglab_env_spec& spec() const { return spec_; }
+  siglab_instance* handle() const { return env_; }
+  const siglab_env_api* api() const { return api_; }
+
+  siglab_status reset(uint64_t seed) { return api_->reset(env_, seed, obs.data(), spec_.obs_dim); }
+  siglab_status step() { return step(act.data(), spec_.act_dim); }
+  siglab_status step(const float* a, uint32_t n) {
+    result = siglab_step_result{};
+    result.struct_size = sizeof result;
+    return api_->step(env_, a, n, obs.data(), spec_.obs_dim, &result);
+  }
+  siglab_status demo() { return api_->demo_act(env_, act.data(), spec_.act_dim); }
+  void random_action(sdk::Rng& rng) {
+    for (float& a : act) a = static_cast<float>(rng.uniform(-1.0, 1.0));
+  }
+  std::string last_error() const { return api_->last_error(env_); }
+  bool ended() const { return result.terminated || result.truncated; }
+
+  std::vector<float> obs, act;
+  siglab_step_result result{};
+
+ private:
+  const siglab_env_api* api_;
+  siglab_instance* env_ = nullptr;
+  siglab_status status_;
+  std::string error_;
+  siglab_env_spec spec_{};
+};
+
+// FNV-1a over raw bytes.
+inline uint64_t fnv1a(const void* data, size_t n, uint64_t h = 0xcbf29ce484222325ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
+}
+
+// Hash of `steps` steps of seeded random actions; an episode that ends is reset with the next seed.
+inline uint64_t trajectory_hash(CEnv& env, uint64_t seed, int steps) {
+  sdk::Rng rng(seed * 7919 + 1);
+  uint64_t h = 0xcbf29ce484222325ull;
+  if (env.reset(seed) != SIGLAB_OK) throw std::runtime_error(env.last_error());
+  h = fnv1a(env.obs.data(), env.obs.size() * sizeof(float), h);
+  for (int t = 0; t < steps; ++t) {
+    env.random_action(rng);
+    if (env.step() != SIGLAB_OK) throw std::runtime_error(env.last_error());
+    h = fnv1a(env.obs.data(), env.obs.size() * sizeof(float), h);
+    h = fnv1a(&env.result.reward, sizeof(float), h);
+    if (env.ended() && env.reset(++seed) != SIGLAB_OK) throw std::runtime_error(env.last_error());
+  }
+  return h;
+}
+
+// Fraction of `episodes` seeded episodes that end in success, with the demonstrator or uniform
+// random actions.
+inline double success_rate(CEnv& env, int episodes, bool demo, uint64_t first_seed = 100) {
+  sdk::Rng rng(first_seed);
+  int successes = 0;
+  for (int e = 0; e < episodes; ++e) {
+    if (env.reset(first_seed + e) != SIGLAB_OK) throw std::runtime_error(env.last_error());
+    do {
+      if (demo) {
+        if (env.demo() != SIGLAB_OK) throw std::runtime_error(env.last_error());
+      } else {
+        env.random_action(rng);
+      }
+      if (env.step() != SIGLAB_OK) throw std::runtime_error(env.last_error());
+    } while (!env.ended());
+    successes += env.result.success ? 1 : 0;
+  }
+  return static_cast<double>(successes) / episodes;
+}
+
+}  // namespace siglab::test
