@@ -16,6 +16,12 @@ dGeomID add_table(World& world, double length_x, double width_y, double thicknes
   return add_static_box(world, {length_x, width_y, thickness}, {x, y, top_z - 0.5 * thickness}, mu);
 }
 
+dGeomID add_floor(World& world, double height, double mu) {
+  dGeomID g = dCreatePlane(world.space(), 0, 0, 1, height);
+  world.register_geom(g, kStatic, kObject, mu);
+  return g;
+}
+
 void add_walls(World& world, double half_x, double half_y, double height, double thickness, double floor_z,
                double mu) {
   const double z = floor_z + 0.5 * height, t = thickness;

@@ -25,6 +25,10 @@ dGeomID add_static_box(World& world, const Vec3& size, const Vec3& centre, doubl
 dGeomID add_table(World& world, double length_x, double width_y, double thickness, double top_z, double mu,
                   double x = 0.0, double y = 0.0);
 
+// An infinite plane z = height (static, collides with kObject). Box-plane collision is several
+// times cheaper than box-box; a table bounded by walls behaves the same.
+dGeomID add_floor(World& world, double height, double mu);
+
 // Four walls of the given height standing on z = floor_z around the rectangle
 // [-half_x, half_x] x [-half_y, half_y] (inner faces on its edges).
 void add_walls(World& world, double half_x, double half_y, double height, double thickness, double floor_z,

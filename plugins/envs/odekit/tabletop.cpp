@@ -5,7 +5,7 @@
 namespace odekit {
 
 void add_table_with_walls(World& world, double half_x, double half_y, double wall_height, double mu) {
-  add_table(world, 2 * half_x, 2 * half_y, 0.02, 0.0, mu);
+  add_floor(world, 0.0, mu);
   add_walls(world, half_x, half_y, wall_height, 0.02, 0.0, mu);
 }
 

@@ -10,8 +10,8 @@
 
 namespace odekit {
 
-// Table top z = 0, spanning [-half_x, half_x] x [-half_y, half_y], walls of `wall_height` on its
-// edges. Table and walls get friction `mu` (pairs use the larger of the two coefficients, so a
+// Table top z = 0 (an ODE plane: nothing can leave the walled area, and box-plane contacts are
+// cheaper than box-box), walls of `wall_height` on the edges of [-half_x, half_x] x [-half_y, half_y]. Table and walls get friction `mu` (pairs use the larger of the two coefficients, so a
 // low value here lets the blocks' own coefficient decide).
 void add_table_with_walls(World& world, double half_x, double half_y, double wall_height, double mu);
 

@@ -79,5 +79,5 @@ TEST_CASE("a pushed block moves and an untouched block stays", "[ode][push][phys
 TEST_CASE("push golden trajectory", "[ode][push][determinism]") {
   // Changes only on purpose (new dynamics, geometry or RNG use); same build, same machine kind.
   CEnv env(api());
-  CHECK(siglab::test::trajectory_hash(env, 2026, 200) == 0x69d24ebeab1892b2ull);
+  CHECK(siglab::test::trajectory_hash(env, 2026, 200) == 0x3a739defc12c82e2ull);
 }
