@@ -68,6 +68,7 @@ void Extraction::reset(uint64_t seed, std::span<float> obs) {
   const double red_x = rng_.normal(0.0, 0.05);
   for (int i = 0; i < 3; ++i)
     blocks_[i] = odekit::add_box(*world_, kBlockSize, kBlockMass, {red_x + (i - 1) * kSpacing, row_y, kRestZ}, kBlockMu);
+  odekit::World::set_role(blocks_[1].geom, SIGLAB_SCENE_ROLE_TARGET);
   odekit::GripperParams g;
   g.start = kPalmStart;
   g.finger_size = {0.003, 0.08, 0.04};
@@ -143,5 +144,9 @@ void Extraction::demo_act(std::span<float> act) {
 }
 
 void Extraction::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }
+
+void Extraction::scene(std::vector<siglab_scene_shape>& out) const {
+  if (world_) odekit::collect_scene(*world_, out);
+}
 
 }  // namespace siglab::envs

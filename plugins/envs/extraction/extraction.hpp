@@ -2,6 +2,7 @@
 // gripper (MCAC's ObjExtraction, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
+#include <odekit/scene.hpp>
 #include <odekit/tabletop.hpp>
 
 #include <siglab/sdk/components.hpp>
@@ -51,6 +52,8 @@ class Extraction final : public sdk::Env {
   void reset(uint64_t seed, std::span<float> obs) override;
   sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   void demo_act(std::span<float> act) override;
+  // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
+  const void* extension(const char* id) const override { return scene_.get(id); }
 
   // For tests: the scene after reset.
   odekit::World& world() { return *world_; }
@@ -58,6 +61,7 @@ class Extraction final : public sdk::Env {
   const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
 
  private:
+  void scene(std::vector<siglab_scene_shape>& out) const;
   void observe(std::span<float> obs) const;
   void require_running(const char* what) const;
 
@@ -74,6 +78,7 @@ class Extraction final : public sdk::Env {
   odekit::Vec3 target_{};  // palm target, world frame
   uint32_t steps_ = 0;
   bool done_ = false;
+  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs

@@ -129,4 +129,10 @@ void Navigation::load_state(std::span<const uint8_t> bytes) {
   rng_ = s.rng;
 }
 
+void Navigation::scene(std::vector<siglab_scene_shape>& out) const {
+  odekit::collect_scene(world_, out);
+  out.push_back(odekit::sphere_shape(SIGLAB_SCENE_ROLE_GOAL, kGoalRadius, {kGoalX, kGoalY, 0}));
+  if (started_) out.push_back(odekit::sphere_shape(SIGLAB_SCENE_ROLE_ROBOT, 1.0, {x_, y_, 0}));
+}
+
 }  // namespace siglab::envs

@@ -3,6 +3,7 @@
 // kinematic update, so no physics step runs. State (x, y) in the box [0,180] x [0,150].
 #pragma once
 
+#include <odekit/scene.hpp>
 #include <odekit/world.hpp>
 
 #include <siglab/sdk/components.hpp>
@@ -38,6 +39,8 @@ class Navigation final : public sdk::Env {
   void reset(uint64_t seed, std::span<float> obs) override;
   sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   void demo_act(std::span<float> act) override;
+  // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
+  const void* extension(const char* id) const override { return scene_.get(id); }
   std::vector<uint8_t> save_state() const override;
   void load_state(std::span<const uint8_t> bytes) override;
 
@@ -49,6 +52,7 @@ class Navigation final : public sdk::Env {
   double y() const { return y_; }
 
  private:
+  void scene(std::vector<siglab_scene_shape>& out) const;
   struct State {
     double x, y;
     uint32_t steps;
@@ -65,6 +69,7 @@ class Navigation final : public sdk::Env {
   double x_ = 0.0, y_ = 0.0;
   uint32_t steps_ = 0;
   bool started_ = false, done_ = false;
+  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs

@@ -4,7 +4,8 @@ add_library(siglab_odekit STATIC
   world.cpp
   bodies.cpp
   gripper.cpp
-  tabletop.cpp)
+  tabletop.cpp
+  scene.cpp)
 target_include_directories(siglab_odekit PUBLIC ${PROJECT_SOURCE_DIR}/plugins/envs)
 target_link_libraries(siglab_odekit PUBLIC PkgConfig::ODE siglab::sdk)
 # Its code ends up inside plugin modules built with hidden visibility.

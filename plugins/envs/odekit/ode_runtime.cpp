@@ -48,8 +48,8 @@ void ensure_ode() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (!dInitODE2(0)) throw siglab::sdk::Error(SIGLAB_E_INTERNAL, "dInitODE2 failed");
+    install_handlers();
   });
-  install_handlers();
   if (!t_thread_ready) {
     if (!dAllocateODEDataForThread(dAllocateMaskAll))
       throw siglab::sdk::Error(SIGLAB_E_INTERNAL, "dAllocateODEDataForThread failed");

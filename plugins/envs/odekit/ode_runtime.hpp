@@ -13,14 +13,16 @@ namespace odekit {
 
 // Initialises ODE once per plugin library (dInitODE2, guarded by std::call_once; ODE counts the
 // calls, so several plugins in one process are fine) and makes sure the calling thread has its
-// ODE data (dAllocateODEDataForThread, once per thread). Also (re)installs the handlers below.
-// Cheap after the first call: call it at the start of every entry point that touches ODE.
+// ODE data (dAllocateODEDataForThread, once per thread). The first call installs the handlers
+// below. Cheap after the first call: call it at the start of every entry point that touches ODE.
 void ensure_ode();
 
 // Installs handlers that turn ODE errors and debug assertions into siglab::sdk::Error (status
 // SIGLAB_E_INTERNAL) instead of ODE's default abort(), and forward ODE messages (warnings such as
 // "LCP internal error") to the current log sink. ODE's handlers are process-global and the last
-// plugin to install wins, so ensure_ode() reinstalls them on every call.
+// plugin to install wins, so every World reinstalls them when it is built (at each reset): the
+// handlers of the plugin that is running are then in place, and a plugin library that has been
+// unloaded is never called back once another plugin has reset an episode.
 void install_handlers();
 
 // Where ODE messages go on this thread while a scope is alive (nullptr: stderr).

@@ -1,11 +1,14 @@
 #include "odekit/tabletop.hpp"
 
+#include "odekit/scene.hpp"
+
 #include <algorithm>
 
 namespace odekit {
 
 void add_table_with_walls(World& world, double half_x, double half_y, double wall_height, double mu) {
   add_floor(world, 0.0, mu);
+  world.add_visual(box_shape(SIGLAB_SCENE_ROLE_FIXTURE, {2 * half_x, 2 * half_y, 0.02}, {0, 0, -0.01}));
   add_walls(world, half_x, half_y, wall_height, 0.02, 0.0, mu);
 }
 

@@ -8,6 +8,7 @@ namespace odekit {
 
 World::World(const WorldParams& params, const siglab::sdk::Host* host) : params_(params), host_(host) {
   ensure_ode();
+  install_handlers();
   // Each world gets its own self-threaded implementation: with ODE's single global default,
   // two worlds stepping in two threads abort in ReleaseAJob (measured; see DESIGN.md).
   threading_ = dThreadingAllocateSelfThreadedImplementation();
@@ -32,10 +33,17 @@ World::~World() {
 }
 
 void World::register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu) {
-  surfaces_.push_back(Surface{mu});
+  const int32_t role = category == kStatic    ? SIGLAB_SCENE_ROLE_FIXTURE
+                       : category == kGripper ? SIGLAB_SCENE_ROLE_ROBOT
+                                              : SIGLAB_SCENE_ROLE_OBJECT;
+  surfaces_.push_back(Surface{mu, role});
   dGeomSetData(geom, &surfaces_.back());
   dGeomSetCategoryBits(geom, category);
   dGeomSetCollideBits(geom, collides);
+}
+
+void World::set_role(dGeomID geom, int32_t role) {
+  if (auto* s = static_cast<Surface*>(dGeomGetData(geom))) s->role = role;
 }
 
 void World::near_callback(void* data, dGeomID a, dGeomID b) {

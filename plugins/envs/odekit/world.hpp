@@ -8,12 +8,14 @@
 // contact.cpp).
 #pragma once
 
+#include <siglab/abi/scene.h>
 #include <siglab/sdk/context.hpp>
 
 #include <ode/ode.h>
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 namespace odekit {
 
@@ -45,7 +47,8 @@ struct WorldParams {
 
 // Per-geom contact properties, reached through dGeomGetData.
 struct Surface {
-  double mu = 1.0;  // Coulomb friction coefficient
+  double mu = 1.0;                          // Coulomb friction coefficient
+  int32_t role = SIGLAB_SCENE_ROLE_FIXTURE; // what the geom is, for the scene extension
 };
 
 class World {
@@ -60,7 +63,13 @@ class World {
   const WorldParams& params() const { return params_; }
 
   // Gives geom its collision category, the categories it collides with, and friction.
+  // Its scene role follows from the category (static: fixture, gripper: robot, else object).
   void register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu);
+  // Overrides the scene role of a registered geom (SIGLAB_SCENE_ROLE_*).
+  static void set_role(dGeomID geom, int32_t role);
+  // Shapes drawn but not simulated (the visible slab under a plane floor).
+  void add_visual(const siglab_scene_shape& shape) { visuals_.push_back(shape); }
+  const std::vector<siglab_scene_shape>& visuals() const { return visuals_; }
 
   // One physics step: collide, solve (dWorldStep or dWorldQuickStep), drop the contacts.
   // An ODE error thrown from inside marks the world broken and propagates.
@@ -86,6 +95,7 @@ class World {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::deque<Surface> surfaces_;  // stable addresses for dGeomSetData
+  std::vector<siglab_scene_shape> visuals_;
   unsigned long rand_seed_ = 0;
   int last_contacts_ = 0;
   bool broken_ = false;

@@ -160,4 +160,8 @@ void Push::demo_act(std::span<float> act) {
 
 void Push::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }
 
+void Push::scene(std::vector<siglab_scene_shape>& out) const {
+  if (world_) odekit::collect_scene(*world_, out);
+}
+
 }  // namespace siglab::envs

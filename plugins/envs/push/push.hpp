@@ -2,6 +2,7 @@
 // with the "denser" -3..0 reward, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
+#include <odekit/scene.hpp>
 #include <odekit/tabletop.hpp>
 
 #include <siglab/sdk/components.hpp>
@@ -48,6 +49,8 @@ class Push final : public sdk::Env {
   void reset(uint64_t seed, std::span<float> obs) override;
   sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   void demo_act(std::span<float> act) override;
+  // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
+  const void* extension(const char* id) const override { return scene_.get(id); }
 
   // A block counts as done when |y| > 0.075 and |x| < 0.2.
   static bool block_done(const odekit::Vec3& p);
@@ -60,6 +63,7 @@ class Push final : public sdk::Env {
   const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
 
  private:
+  void scene(std::vector<siglab_scene_shape>& out) const;
   void build_scene(const odekit::WorldParams& params, double inflate);
   void observe(std::span<float> obs) const;
   void require_running(const char* what) const;
@@ -78,6 +82,7 @@ class Push final : public sdk::Env {
   uint32_t steps_ = 0;
   int expert_block_ = 0;
   bool done_ = false;
+  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs

@@ -2,7 +2,7 @@
 # (siglab::sdk::detail::env_table) and, for physics checks, through the task classes.
 set(ODE_TASKS siglab_navigation_core siglab_extraction_core siglab_push_core)
 siglab_add_test(siglab_ode_test
-  SOURCES odekit_test.cpp navigation_test.cpp extraction_test.cpp push_test.cpp env_abi_test.cpp
+  SOURCES odekit_test.cpp navigation_test.cpp extraction_test.cpp push_test.cpp env_abi_test.cpp scene_test.cpp
   LINK ${ODE_TASKS} Threads::Threads
   LABELS unit)
 # Seeded success-rate checks: 50 episodes per task and policy.

@@ -28,6 +28,9 @@ class Component {
   virtual void load_state(std::span<const uint8_t> /*bytes*/) {
     throw Error(SIGLAB_E_UNSUPPORTED, "this component cannot load a state");
   }
+  // Optional capability by string id with a revision ("siglab.env.scene/1"): a table the
+  // component owns, valid until it is destroyed, or nullptr when not offered.
+  virtual const void* extension(const char* /*id*/) const { return nullptr; }
 };
 
 class Env : public Component {

@@ -98,7 +98,14 @@ struct CommonTable {
       self->object->load_state(std::span<const uint8_t>(static_cast<const uint8_t*>(buffer), size));
     });
   }
-  static const void* get_extension(siglab_instance*, const char*) { return nullptr; }
+  static const void* get_extension(siglab_instance* handle, const char* id) {
+    if (handle == nullptr || id == nullptr) return nullptr;
+    try {
+      return self_of<Base>(handle)->object->extension(id);
+    } catch (...) {
+      return nullptr;
+    }
+  }
 };
 
 inline void require_finite(std::span<const float> values, const char* what) {
