@@ -22,14 +22,11 @@ constexpr double kApproachRef = 0.03;
 
 Extraction::Extraction(const sdk::Context& ctx)
     : host_(ctx.host()),
-      horizon_(odekit::config_value<uint32_t>(ctx.config(), "horizon", 50)),
-      substeps_(odekit::config_value<int>(ctx.config(), "substeps", 20)),
-      dt_(odekit::config_value<double>(ctx.config(), "physics_dt", 0.005)),
-      finger_force_(odekit::config_value<double>(ctx.config(), "finger_force", 20.0)) {
-  if (horizon_ == 0 || substeps_ < 1 || !(dt_ > 0) || !(finger_force_ > 0))
-    throw sdk::Error(SIGLAB_E_BAD_CONFIG, "extraction: horizon, substeps, physics_dt and finger_force must be positive");
-  const int iterations = odekit::config_value<int>(ctx.config(), "quickstep_iterations", 0);
-  if (iterations < 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "extraction: quickstep_iterations must be >= 0");
+      horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 50, 1, 100000))),
+      substeps_(static_cast<int>(odekit::config_int(ctx.config(), "substeps", 20, 1, 1000))),
+      dt_(odekit::config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)),
+      finger_force_(odekit::config_number(ctx.config(), "finger_force", 20.0, 1.0, 200.0)) {
+  const int iterations = static_cast<int>(odekit::config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
   if (iterations > 0) {
     world_params_.solver = odekit::Solver::kQuickStep;
     world_params_.quickstep_iterations = iterations;

@@ -11,10 +11,8 @@
 namespace siglab::envs {
 
 Navigation::Navigation(const sdk::Context& ctx)
-    : horizon_(odekit::config_value<uint32_t>(ctx.config(), "horizon", 100)),
-      noise_std_(odekit::config_value<double>(ctx.config(), "noise_std", 0.125)) {
-  if (horizon_ == 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "navigation: horizon must be at least 1");
-  if (!(noise_std_ >= 0.0)) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "navigation: noise_std must be >= 0");
+    : horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 100, 1, 100000))),
+      noise_std_(odekit::config_number(ctx.config(), "noise_std", 0.125, 0.0, 10.0)) {
   // Walls [80,100] x [0,40] and [80,100] x [45,150]; the slit is y in (40, 45). The boxes are
   // 2 units thick in z around the plane z = 0 the point moves in.
   walls_[0] = odekit::add_static_box(world_, {20, 40, 2}, {90, 20, 0}, 1.0);
@@ -109,7 +107,14 @@ void Navigation::observe(std::span<float> obs) const {
 static_assert(std::is_trivially_copyable_v<sdk::Rng>, "the RNG is saved as raw bytes");
 
 std::vector<uint8_t> Navigation::save_state() const {
-  State s{x_, y_, steps_, started_, done_, rng_};
+  State s;
+  std::memset(static_cast<void*>(&s), 0, sizeof s);  // no stray padding bytes in checkpoints
+  s.x = x_;
+  s.y = y_;
+  s.steps = steps_;
+  s.started = started_;
+  s.done = done_;
+  s.rng = rng_;
   std::vector<uint8_t> bytes(sizeof s);
   std::memcpy(bytes.data(), static_cast<const void*>(&s), sizeof s);
   return bytes;
@@ -117,7 +122,7 @@ std::vector<uint8_t> Navigation::save_state() const {
 
 void Navigation::load_state(std::span<const uint8_t> bytes) {
   if (bytes.size() != sizeof(State)) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: wrong size");
-  State s{0, 0, 0, 0, 0, sdk::Rng(0)};
+  State s;
   std::memcpy(static_cast<void*>(&s), bytes.data(), sizeof s);
   if (!std::isfinite(s.x) || !std::isfinite(s.y))
     throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: non-finite position");

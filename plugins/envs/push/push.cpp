@@ -20,13 +20,10 @@ constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.
 
 Push::Push(const sdk::Context& ctx)
     : host_(ctx.host()),
-      horizon_(odekit::config_value<uint32_t>(ctx.config(), "horizon", 150)),
-      substeps_(odekit::config_value<int>(ctx.config(), "substeps", 20)),
-      dt_(odekit::config_value<double>(ctx.config(), "physics_dt", 0.005)) {
-  if (horizon_ == 0 || substeps_ < 1 || !(dt_ > 0))
-    throw sdk::Error(SIGLAB_E_BAD_CONFIG, "push: horizon, substeps and physics_dt must be positive");
-  const int iterations = odekit::config_value<int>(ctx.config(), "quickstep_iterations", 0);
-  if (iterations < 0) throw sdk::Error(SIGLAB_E_BAD_CONFIG, "push: quickstep_iterations must be >= 0");
+      horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 150, 1, 100000))),
+      substeps_(static_cast<int>(odekit::config_int(ctx.config(), "substeps", 20, 1, 1000))),
+      dt_(odekit::config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)) {
+  const int iterations = static_cast<int>(odekit::config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
   if (iterations > 0) {
     world_params_.solver = odekit::Solver::kQuickStep;
     world_params_.quickstep_iterations = iterations;

@@ -124,8 +124,12 @@ TEMPLATE_TEST_CASE("an ODE task validates its config and publishes its schema", 
   CEnv zero(api, R"({"horizon": 0})");
   CHECK(zero.create_status() == SIGLAB_E_BAD_CONFIG);
   CHECK_THAT(zero.create_error(), Catch::Contains("horizon"));
+  CEnv negative(api, R"({"horizon": -5})");
+  CHECK(negative.create_status() == SIGLAB_E_BAD_CONFIG);
   CEnv wrong_type(api, R"({"horizon": "long"})");
   CHECK(wrong_type.create_status() == SIGLAB_E_BAD_CONFIG);
+  CEnv fractional(api, R"({"horizon": 2.5})");
+  CHECK(fractional.create_status() == SIGLAB_E_BAD_CONFIG);
 
   const auto schema = nlohmann::json::parse(TestType::config_schema);
   CHECK(schema.at("type") == "object");
