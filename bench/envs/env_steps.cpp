@@ -1,6 +1,7 @@
 // Env steps per second for the ODE tasks, through the plugin C table (as the host calls them),
 // on the calling thread only. Random policy: uniform actions in [-1,1]; resets are counted in
-// the time. Prints one line per task.
+// the time. Prints one line per task: steps per second of wall time and of the thread's CPU time.
+// Pin it to one core for figures: taskset -c 0 build/bin/siglab_bench_envs
 //
 //   siglab_bench_envs [--steps N] [--policy random|demo] [--config JSON] [task ...]   (tasks: navigation extraction push)
 #include "extraction.hpp"
@@ -13,13 +14,23 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
 namespace {
 
+// CPU time of the calling thread: on a shared, loaded machine it counts only the time this thread
+// ran, so it is steadier than wall time (both are printed).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Figures {
-  double steps_per_s;
+  double steps_per_s;      // wall clock
+  double steps_per_cpu_s;  // thread CPU time
   uint64_t steps, episodes, successes;
 };
 
@@ -44,6 +55,7 @@ Figures run(const siglab_env_api* api, uint64_t steps, bool demo, const char* co
   uint64_t episodes = 1, successes = 0, seed = 1;
   api->reset(env, seed, obs.data(), spec.obs_dim);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
   for (uint64_t i = 0; i < steps; ++i) {
     if (demo) api->demo_act(env, act.data(), spec.act_dim);
     else
@@ -61,8 +73,9 @@ Figures run(const siglab_env_api* api, uint64_t steps, bool demo, const char* co
     }
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double c = thread_cpu_seconds() - c0;
   api->destroy(env);
-  return {steps / s, steps, episodes - 1, successes};
+  return {steps / s, steps / c, steps, episodes - 1, successes};
 }
 
 }  // namespace
@@ -90,8 +103,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     const Figures f = run(api, n, demo, config);
-    std::printf("%-10s %-6s %10.0f steps/s  (%llu steps, %llu episodes ended, %llu successes)\n", t.c_str(),
-                demo ? "demo" : "random", f.steps_per_s, (unsigned long long)f.steps,
+    std::printf("%-10s %-6s %10.0f steps/s wall %10.0f steps/s cpu  (%llu steps, %llu episodes ended, %llu successes)\n",
+                t.c_str(), demo ? "demo" : "random", f.steps_per_s, f.steps_per_cpu_s, (unsigned long long)f.steps,
                 (unsigned long long)f.episodes, (unsigned long long)f.successes);
   }
   return 0;
