@@ -49,6 +49,17 @@ Instance::~Instance() {
 
 std::string Instance::label() const { return std::string(kind_name(component_.kind())) + " '" + component_.name() + "'"; }
 
+const void* Instance::extension(const char* id) const {
+  switch (component_.kind()) {
+    case SIGLAB_KIND_ENV: return static_cast<const siglab_env_api*>(component_.c->api)->get_extension(handle_, id);
+    case SIGLAB_KIND_ALGORITHM:
+      return static_cast<const siglab_algorithm_api*>(component_.c->api)->get_extension(handle_, id);
+    case SIGLAB_KIND_GENERATOR:
+      return static_cast<const siglab_generator_api*>(component_.c->api)->get_extension(handle_, id);
+    default: return nullptr;
+  }
+}
+
 void Instance::check(siglab_status status, const char* call) const {
   if (status == SIGLAB_OK) return;
   const char* message = head_of(component_)->last_error(handle_);

@@ -21,6 +21,8 @@ class Instance {
 
   const Component& component() const { return component_; }
   std::string label() const;  // "algorithm 'sac'"
+  // An optional capability by id ("siglab.env.scene/1"), or NULL if the plugin does not offer it.
+  const void* extension(const char* id) const;
 
  protected:
   // Creates the instance; throws PluginError("algorithm 'sac': <the plugin's reason>").

@@ -1,5 +1,8 @@
 #include "cli_common.hpp"
 
+#include "run/json_schema.hpp"
+#include "run/run_config.hpp"
+
 #include <filesystem>
 
 namespace siglab::cli {
@@ -20,6 +23,17 @@ plugin::Registry load_registry(const std::vector<std::string>& plugin_dirs) {
     else registry.scan_directory(dir);
   }
   return registry;
+}
+
+std::unique_ptr<plugin::EnvInstance> make_env(const plugin::Registry& registry, const std::string& name,
+                                              const std::vector<std::string>& sets, uint64_t seed,
+                                              nlohmann::json* config_out) {
+  nlohmann::json config = nlohmann::json::object();
+  for (const auto& s : sets) run::apply_override(config, s);
+  const auto& component = registry.find(SIGLAB_KIND_ENV, name);
+  config = run::validate(nlohmann::json::parse(component.schema()), config, "env.config");
+  if (config_out) *config_out = config;
+  return std::make_unique<plugin::EnvInstance>(component, config.dump(), seed, nullptr);
 }
 
 }  // namespace siglab::cli

@@ -1,7 +1,12 @@
 // What the siglab subcommands share: exit codes, plugin discovery, build facts.
 #pragma once
 
+#include "plugin/instances.hpp"
 #include "plugin/registry.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -23,5 +28,12 @@ constexpr int kExitInterrupted = 130;
 std::string builtin_plugin_dir();
 // Scans --plugin-dir entries, SIGLAB_PLUGIN_PATH, then the built-in directory.
 plugin::Registry load_registry(const std::vector<std::string>& plugin_dirs);
+
+// An env instance for the commands that drive an env directly (demo, render): its config is built
+// from --set entries and validated against the plugin's schema ("env.config.<key>: ..." errors).
+// config_out receives the resolved config. Throws ConfigError or PluginError.
+std::unique_ptr<plugin::EnvInstance> make_env(const plugin::Registry& registry, const std::string& name,
+                                              const std::vector<std::string>& sets, uint64_t seed,
+                                              nlohmann::json* config_out = nullptr);
 
 }  // namespace siglab::cli

@@ -5,7 +5,6 @@
 
 #include "db/experiment_db.hpp"
 #include "run/demonstrations.hpp"
-#include "run/json_schema.hpp"
 #include "run/run_config.hpp"
 
 #include <siglab/sdk/random.hpp>
@@ -30,11 +29,7 @@ int run_demo(const Options& o, const std::string& command_line) {
   std::unique_ptr<plugin::EnvInstance> env;
   nlohmann::json config = nlohmann::json::object();
   try {
-    for (const auto& s : o.sets) run::apply_override(config, s);
-    const auto registry = load_registry(o.plugin_dirs);
-    const auto& component = registry.find(SIGLAB_KIND_ENV, o.env);
-    config = run::validate(nlohmann::json::parse(component.schema()), config, "env.config");
-    env = std::make_unique<plugin::EnvInstance>(component, config.dump(), o.seed, nullptr);
+    env = make_env(load_registry(o.plugin_dirs), o.env, o.sets, o.seed, &config);
     if (!env->spec().has_demonstrator) throw run::ConfigError("env '" + o.env + "' has no scripted demonstrator");
   } catch (const std::exception& e) {
     std::cerr << "siglab demo: " << e.what() << "\n";

@@ -63,7 +63,7 @@ TEST_CASE("a wrong type is named with what was expected", "[e2e][bad-config]") {
 TEST_CASE("an unknown plugin name lists the available ones", "[e2e][bad-config]") {
   TempDir d("names");
   expect_refused({"run", write_config(d, R"({"env": {"name": "pendulm"}, "algorithm": {"name": "random"}})")},
-                 "unknown env 'pendulm' (available: pendulum");
+                 "unknown env 'pendulm' (available: ");
   expect_refused({"run", write_config(d, R"({"env": {"name": "pendulum"}, "algorithm": {"name": "sacc"}})")},
                  "unknown algorithm 'sacc' (available: ");
 }

@@ -56,9 +56,50 @@ TEST_CASE("siglab query prints a table or CSV and cannot write", "[e2e]") {
 }
 
 TEST_CASE("every command has --help", "[e2e]") {
-  for (const char* cmd : {"plugins", "run", "query"}) {
+  for (const char* cmd : {"plugins", "run", "query", "demo", "render"}) {
     const Result r = run_siglab({cmd, "--help"});
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Catch::Contains("Usage"));
   }
+}
+
+TEST_CASE("siglab demo runs the demonstrator, reports it and records kind demo episodes", "[e2e][demo]") {
+  TempDir dir("demo");
+  const std::string db = dir.file("d.db");
+  Result r = run_siglab({"demo", "--env", "navigation", "--episodes", "10", "--seed", "2", "--db", db});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("navigation demonstrator, 10 episodes (seed 2): success rate 1.00"));
+  CHECK(query_one(db, "SELECT count(*) || ':' || sum(success) FROM episodes WHERE kind = 'demo'") == "10:10");
+  CHECK(query_one(db, "SELECT algorithm || ':' || env || ':' || status FROM runs") == "demonstrator:navigation:finished");
+  r = run_siglab({"demo", "--env", "pendulum", "--episodes", "2"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("env 'pendulum' has no scripted demonstrator"));
+  r = run_siglab({"demo", "--env", "push", "--set", "horizon=-3"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("env.config.horizon"));
+}
+
+TEST_CASE("siglab render draws an episode as SVG from above and the side", "[e2e][render]") {
+  TempDir dir("render");
+  Result r = run_siglab({"render", "--env", "extraction", "--policy", "demo", "--seed", "3", "--out", dir.file("e.svg")});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("success"));
+  const std::string svg = read_file(dir.file("e.svg"));
+  CHECK(svg.rfind("<svg", 0) == 0);
+  auto count = [&](const std::string& needle) {
+    size_t n = 0;
+    for (size_t p = svg.find(needle); p != std::string::npos; p = svg.find(needle, p + 1)) ++n;
+    return n;
+  };
+  CHECK(count("<polygon points='") >= 10 * 5);  // table, blocks, fingers: in 5 snapshots, 2 views
+  CHECK(count("fill='#d62728'") >= 10);         // the red (target) block in every panel
+  CHECK(count("from above") == 5);
+  r = run_siglab({"render", "--env", "pendulum", "--out", dir.file("p.svg")});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("does not offer siglab.env.scene/1"));
+  r = run_siglab({"render", "--env", "push", "--policy", "clever", "--out", dir.file("x.svg")});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--policy: 'clever' is not one of demo, random"));
 }
