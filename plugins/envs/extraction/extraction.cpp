@@ -1,6 +1,7 @@
 #include "extraction.hpp"
 
 #include <odekit/config.hpp>
+#include <odekit/state.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -53,16 +54,10 @@ sdk::EnvSpec Extraction::spec() const {
   return s;
 }
 
-void Extraction::reset(uint64_t seed, std::span<float> obs) {
-  rng_.reseed(seed);
+void Extraction::build_scene(double red_x, double row_y) {
   gripper_.reset();
   world_ = std::make_unique<odekit::World>(world_params_, &host_);
-  world_->seed_rand(seed);
   odekit::add_table_with_walls(*world_, 0.6, 0.45, 0.1, 0.1);
-  // The row stands across y at a uniform offset; the red block's x is N(0, 0.05^2) and its
-  // neighbours stand kSpacing either side of it (2 cm gaps: the fingers fit between).
-  const double row_y = rng_.uniform(-0.2, -0.05);
-  const double red_x = rng_.normal(0.0, 0.05);
   for (int i = 0; i < 3; ++i)
     blocks_[i] = odekit::add_box(*world_, kBlockSize, kBlockMass, {red_x + (i - 1) * kSpacing, row_y, kRestZ}, kBlockMu);
   odekit::World::set_role(blocks_[1].geom, SIGLAB_SCENE_ROLE_TARGET);
@@ -75,6 +70,16 @@ void Extraction::reset(uint64_t seed, std::span<float> obs) {
   g.finger_force = finger_force_;
   g.mu = 1.0;
   gripper_ = std::make_unique<odekit::Gripper>(*world_, g);
+}
+
+void Extraction::reset(uint64_t seed, std::span<float> obs) {
+  rng_.reseed(seed);
+  // The row stands across y at a uniform offset; the red block's x is N(0, 0.05^2) and its
+  // neighbours stand kSpacing either side of it (2 cm gaps: the fingers fit between).
+  const double row_y = rng_.uniform(-0.2, -0.05);
+  const double red_x = rng_.normal(0.0, 0.05);
+  build_scene(red_x, row_y);
+  world_->seed_rand(seed);
   gripper_->set_finger_target(0.0);
   target_ = kPalmStart;
   steps_ = 0;
@@ -138,6 +143,54 @@ void Extraction::demo_act(std::span<float> act) {
   const double scale[4] = {kMoveScale, kMoveScale, kMoveScale, kFingerScale};
   for (int i = 0; i < 4; ++i)
     act[i] = static_cast<float>(std::clamp((u[i] + rng_.normal(0.0, kNoise)) / scale[i], -1.0, 1.0));
+}
+
+namespace {
+constexpr uint32_t kStateMagic = 0x45585431;  // "EXT1"
+}  // namespace
+
+std::vector<uint8_t> Extraction::save_state() const {
+  odekit::StateWriter out;
+  out.put(kStateMagic);
+  out.put(static_cast<uint8_t>(world_ ? 1 : 0));
+  if (world_) {
+    out.put(steps_);
+    out.put(static_cast<uint8_t>(done_));
+    out.put(target_);
+    out.put(rng_);
+    out.put(world_->rand_state());
+    for (const auto& b : blocks_) out.put(odekit::body_state(b.body));
+    gripper_->save(out);
+  }
+  return out.take();
+}
+
+void Extraction::load_state(std::span<const uint8_t> bytes) {
+  odekit::StateReader in(bytes, "extraction");
+  if (in.get<uint32_t>() != kStateMagic)
+    throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "extraction state: not an extraction checkpoint");
+  if (in.get<uint8_t>() == 0) {
+    in.finish();
+    gripper_.reset();
+    world_.reset();
+    return;
+  }
+  const auto steps = in.get<uint32_t>();
+  const bool done = in.get<uint8_t>() != 0;
+  const auto target = in.get<odekit::Vec3>();
+  const auto rng = in.get<sdk::Rng>();
+  const auto rand_state = in.get<unsigned long>();
+  std::array<odekit::BodyState, 3> blocks;
+  for (auto& b : blocks) b = in.get<odekit::BodyState>();
+  build_scene(0.0, -0.1);
+  for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, blocks[i]);
+  gripper_->load(in);
+  in.finish();
+  world_->set_rand_state(rand_state);
+  steps_ = steps;
+  done_ = done;
+  target_ = target;
+  rng_ = rng;
 }
 
 void Extraction::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }

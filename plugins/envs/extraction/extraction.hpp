@@ -54,6 +54,10 @@ class Extraction final : public sdk::Env {
   void demo_act(std::span<float> act) override;
   // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
   const void* extension(const char* id) const override { return scene_.get(id); }
+  // Checkpoints: the bodies' dynamic state, the palm target, step count and RNG. Exact: a loaded
+  // instance continues bit for bit like the saved one (dWorldStep keeps no other state).
+  std::vector<uint8_t> save_state() const override;
+  void load_state(std::span<const uint8_t> bytes) override;
 
   // For tests: the scene after reset.
   odekit::World& world() { return *world_; }
@@ -62,6 +66,7 @@ class Extraction final : public sdk::Env {
 
  private:
   void scene(std::vector<siglab_scene_shape>& out) const;
+  void build_scene(double red_x, double row_y);
   void observe(std::span<float> obs) const;
   void require_running(const char* what) const;
 

@@ -105,10 +105,12 @@ void Navigation::observe(std::span<float> obs) const {
 }
 
 static_assert(std::is_trivially_copyable_v<sdk::Rng>, "the RNG is saved as raw bytes");
+constexpr uint32_t kStateMagic = 0x4e415631;  // "NAV1"
 
 std::vector<uint8_t> Navigation::save_state() const {
   State s;
   std::memset(static_cast<void*>(&s), 0, sizeof s);  // no stray padding bytes in checkpoints
+  s.magic = kStateMagic;
   s.x = x_;
   s.y = y_;
   s.steps = steps_;
@@ -124,6 +126,7 @@ void Navigation::load_state(std::span<const uint8_t> bytes) {
   if (bytes.size() != sizeof(State)) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: wrong size");
   State s;
   std::memcpy(static_cast<void*>(&s), bytes.data(), sizeof s);
+  if (s.magic != kStateMagic) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: not a navigation checkpoint");
   if (!std::isfinite(s.x) || !std::isfinite(s.y))
     throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "navigation state: non-finite position");
   x_ = std::clamp(s.x, 0.0, kWidth);

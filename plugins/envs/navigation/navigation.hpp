@@ -54,6 +54,7 @@ class Navigation final : public sdk::Env {
  private:
   void scene(std::vector<siglab_scene_shape>& out) const;
   struct State {
+    uint32_t magic;  // kStateMagic
     double x, y;
     uint32_t steps;
     uint8_t started, done;

@@ -72,4 +72,18 @@ bool Gripper::finite() const {
   return true;
 }
 
+void Gripper::save(StateWriter& out) const {
+  out.put(body_state(palm_));
+  for (dBodyID f : fingers_)
+    if (f) out.put(body_state(f));
+  out.put(finger_target_);
+}
+
+void Gripper::load(StateReader& in) {
+  set_body_state(palm_, in.get<BodyState>());
+  for (dBodyID f : fingers_)
+    if (f) set_body_state(f, in.get<BodyState>());
+  set_finger_target(in.get<double>());
+}
+
 }  // namespace odekit

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "odekit/bodies.hpp"
+#include "odekit/state.hpp"
 
 namespace odekit {
 
@@ -51,6 +52,11 @@ class Gripper {
   dBodyID palm_body() const { return palm_; }
   dBodyID finger_body(int i) const { return fingers_[i]; }
   bool finite() const;
+  double finger_target() const { return finger_target_; }
+  // Checkpoints: the palm's and fingers' dynamic state and the finger target. load expects a
+  // gripper built with the same params (the slider joints measure travel from the build pose).
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   GripperParams params_;

@@ -84,6 +84,9 @@ class World {
   // other. Concurrent QuickStep worlds in several threads still race on it (use dWorldStep).
   // Call at every reset; it also sets ODE's global seed.
   void seed_rand(uint64_t seed);
+  // The world's dRand stream position, for checkpoints.
+  unsigned long rand_state() const { return rand_seed_; }
+  void set_rand_state(unsigned long state) { rand_seed_ = state; }
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);

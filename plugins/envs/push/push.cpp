@@ -1,6 +1,7 @@
 #include "push.hpp"
 
 #include <odekit/config.hpp>
+#include <odekit/state.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -153,6 +154,56 @@ void Push::demo_act(std::span<float> act) {
   }
   for (int i = 0; i < 2; ++i)
     act[i] = static_cast<float>(std::clamp((u[i] + rng_.normal(0.0, kNoise)) / kMoveScale, -1.0, 1.0));
+}
+
+namespace {
+constexpr uint32_t kStateMagic = 0x50534831;  // "PSH1"
+}  // namespace
+
+std::vector<uint8_t> Push::save_state() const {
+  odekit::StateWriter out;
+  out.put(kStateMagic);
+  out.put(static_cast<uint8_t>(world_ ? 1 : 0));
+  if (world_) {
+    out.put(steps_);
+    out.put(static_cast<uint8_t>(done_));
+    out.put(expert_block_);
+    out.put(target_);
+    out.put(rng_);
+    out.put(world_->rand_state());
+    for (const auto& b : blocks_) out.put(odekit::body_state(b.body));
+    gripper_->save(out);
+  }
+  return out.take();
+}
+
+void Push::load_state(std::span<const uint8_t> bytes) {
+  odekit::StateReader in(bytes, "push");
+  if (in.get<uint32_t>() != kStateMagic) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "push state: not a push checkpoint");
+  if (in.get<uint8_t>() == 0) {
+    in.finish();
+    gripper_.reset();
+    world_.reset();
+    return;
+  }
+  const auto steps = in.get<uint32_t>();
+  const bool done = in.get<uint8_t>() != 0;
+  const auto expert_block = in.get<int>();
+  const auto target = in.get<odekit::Vec3>();
+  const auto rng = in.get<sdk::Rng>();
+  const auto rand_state = in.get<unsigned long>();
+  std::array<odekit::BodyState, 3> blocks;
+  for (auto& b : blocks) b = in.get<odekit::BodyState>();
+  build_scene(world_params_, 0.0);
+  for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, blocks[i]);
+  gripper_->load(in);
+  in.finish();
+  world_->set_rand_state(rand_state);
+  steps_ = steps;
+  done_ = done;
+  expert_block_ = std::clamp(expert_block, 0, 3);
+  target_ = target;
+  rng_ = rng;
 }
 
 void Push::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }

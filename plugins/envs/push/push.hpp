@@ -51,6 +51,10 @@ class Push final : public sdk::Env {
   void demo_act(std::span<float> act) override;
   // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
   const void* extension(const char* id) const override { return scene_.get(id); }
+  // Checkpoints: the bodies' dynamic state, the pusher target, step count, expert progress and
+  // RNG. Exact, as for Extraction.
+  std::vector<uint8_t> save_state() const override;
+  void load_state(std::span<const uint8_t> bytes) override;
 
   // A block counts as done when |y| > 0.075 and |x| < 0.2.
   static bool block_done(const odekit::Vec3& p);

@@ -164,3 +164,42 @@ TEMPLATE_TEST_CASE("an ODE task's demonstrator gives finite actions within the b
     REQUIRE(env.step() == SIGLAB_OK);
   }
 }
+
+TEMPLATE_TEST_CASE("an ODE task's checkpoint continues bit for bit, in the same or a fresh instance",
+                   "[ode][state]", Navigation, Extraction, Push) {
+  const auto* api = siglab::sdk::detail::env_table<TestType>();
+  CEnv env(api), fresh(api);
+  siglab::sdk::Rng rng(77);
+  REQUIRE(env.reset(31) == SIGLAB_OK);
+  for (int t = 0; t < 7; ++t) {
+    env.random_action(rng);
+    REQUIRE(env.step() == SIGLAB_OK);
+  }
+  size_t needed = 0;
+  REQUIRE(api->save_state(env.handle(), nullptr, 0, &needed) == SIGLAB_E_BUFFER_TOO_SMALL);
+  std::vector<uint8_t> state(needed);
+  REQUIRE(api->save_state(env.handle(), state.data(), state.size(), &needed) == SIGLAB_OK);
+
+  std::vector<std::vector<float>> actions, observations, demo_actions;
+  for (int t = 0; t < 8 && !env.ended(); ++t) {
+    REQUIRE(env.demo() == SIGLAB_OK);
+    demo_actions.push_back(env.act);
+    env.random_action(rng);
+    actions.push_back(env.act);
+    REQUIRE(env.step() == SIGLAB_OK);
+    observations.push_back(env.obs);
+  }
+  REQUIRE(!actions.empty());
+  for (CEnv* target : {&env, &fresh}) {
+    REQUIRE(api->load_state(target->handle(), state.data(), state.size()) == SIGLAB_OK);
+    for (size_t t = 0; t < actions.size(); ++t) {
+      REQUIRE(target->demo() == SIGLAB_OK);  // the demonstrator's RNG draws continue too
+      CHECK(target->act == demo_actions[t]);
+      REQUIRE(target->step(actions[t].data(), target->spec().act_dim) == SIGLAB_OK);
+      CHECK(target->obs == observations[t]);
+    }
+  }
+  CHECK(api->load_state(env.handle(), state.data(), state.size() - 1) == SIGLAB_E_INVALID_ARGUMENT);
+  std::vector<uint8_t> garbage(state.size(), 0xab);
+  CHECK(api->load_state(env.handle(), garbage.data(), garbage.size()) == SIGLAB_E_INVALID_ARGUMENT);
+}
