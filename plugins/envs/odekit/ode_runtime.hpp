@@ -14,7 +14,9 @@ namespace odekit {
 // Initialises ODE once per plugin library (dInitODE2, guarded by std::call_once; ODE counts the
 // calls, so several plugins in one process are fine) and makes sure the calling thread has its
 // ODE data (dAllocateODEDataForThread, once per thread). The first call installs the handlers
-// below. Cheap after the first call: call it at the start of every entry point that touches ODE.
+// below. dCloseODE is never called: a plugin cannot know whether another plugin in the process
+// still uses ODE, and the per-thread data of a thread that ends is not released either (ODE
+// frees it at process exit); both are small and bounded by the number of threads. Cheap after the first call: call it at the start of every entry point that touches ODE.
 void ensure_ode();
 
 // Installs handlers that turn ODE errors and debug assertions into siglab::sdk::Error (status
