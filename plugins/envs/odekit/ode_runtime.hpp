@@ -15,8 +15,8 @@ namespace odekit {
 // calls, so several plugins in one process are fine) and makes sure the calling thread has its
 // ODE data (dAllocateODEDataForThread, once per thread). The first call installs the handlers
 // below. dCloseODE is never called: a plugin cannot know whether another plugin in the process
-// still uses ODE, and the per-thread data of a thread that ends is not released either (ODE
-// frees it at process exit); both are small and bounded by the number of threads. Cheap after the first call: call it at the start of every entry point that touches ODE.
+// still uses ODE. The ODE data of a thread that ends is not released either
+// (dCleanupODEAllDataForThread is not called): a small leak per thread that ever stepped a world. Cheap after the first call: call it at the start of every entry point that touches ODE.
 void ensure_ode();
 
 // Installs handlers that turn ODE errors and debug assertions into siglab::sdk::Error (status
