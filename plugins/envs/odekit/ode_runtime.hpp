@@ -16,7 +16,8 @@ namespace odekit {
 // ODE data (dAllocateODEDataForThread, once per thread). The first call installs the handlers
 // below. dCloseODE is never called: a plugin cannot know whether another plugin in the process
 // still uses ODE. The ODE data of a thread that ends is not released either
-// (dCleanupODEAllDataForThread is not called): a small leak per thread that ever stepped a world. Cheap after the first call: call it at the start of every entry point that touches ODE.
+// (dCleanupODEAllDataForThread is not called): a small leak per thread that ever stepped a world.
+// Cheap after the first call: call it at the start of every entry point that touches ODE.
 void ensure_ode();
 
 // Installs handlers that turn ODE errors and debug assertions into siglab::sdk::Error (status
