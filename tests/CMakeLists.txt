@@ -23,7 +23,10 @@ function(siglab_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  # PROPERTIES takes key value pairs, and Catch.cmake's discovery script unescapes twice: a list
+  # of labels must travel as one value with its semicolons escaped for both passes.
+  string(REPLACE ";" "\\\\\\\\;" labels "${T_LABELS}")
+  catch_discover_tests(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 # Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
