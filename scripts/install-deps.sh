@@ -12,6 +12,7 @@ packages=(
   libcli11-dev                           # the siglab command line
   catch2                                 # tests (v2)
   nlohmann-json3-dev                     # configs
+  munge slurmctld slurmd slurm-client    # the Slurm job-array test (a one-node cluster on localhost)
 )
 
 missing=()

@@ -59,6 +59,7 @@ struct RunInfo {
   std::string host_version;        // siglab version
   std::string command_line;
   int64_t total_timesteps = 0;
+  std::string run_key;             // the sweep cell's stable key (siglab sweep); "" -> NULL
 };
 
 enum class RunStatus { Running, Finished, Failed, Interrupted };

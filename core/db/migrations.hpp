@@ -6,8 +6,10 @@
 
 namespace siglab::db::detail {
 
-// schemas/experiment.sql, embedded at build time (generated schema_sql.cpp).
+// schemas/experiment.sql and schemas/migrations/*.sql, embedded at build time (generated from
+// schema_sql.cpp.in).
 std::string_view schema_v1_sql();
+std::string_view migration_002_sweep_sql();  // 1 -> 2: runs.run_key, mcac, avm; views by them
 
 // One step user_version `from` -> `from + 1`. Steps only ever get appended: a released step is
 // never edited, because files in the wild were migrated by it.

@@ -267,8 +267,8 @@ RunWriter::RunWriter(Database& db, const RunInfo& info)
   detail::Stmt run_insert(m.db, m.path,
       "INSERT INTO runs(run_uuid, experiment_id, algorithm, env, generator, seed, config_json, "
       "plugins, host, git_revision, host_version, command_line, switch_mode, status, started_at, "
-      "heartbeat_at, env_steps, total_timesteps) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, 'running', ?14, ?14, 0, ?15)");
+      "heartbeat_at, env_steps, total_timesteps, run_key) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, 'running', ?14, ?14, 0, ?15, ?16)");
   const std::string uuid = random_uuid();
   const std::string generator = info.generator.empty() ? "none" : info.generator;
   m.begin.step();
@@ -296,6 +296,11 @@ RunWriter::RunWriter(Database& db, const RunInfo& info)
     run_insert.bind(13, std::string_view(info.switch_mode));
     run_insert.bind(14, now_unix_seconds());
     run_insert.bind(15, info.total_timesteps);
+    if (info.run_key.empty()) {
+      run_insert.bind_null(16);
+    } else {
+      run_insert.bind(16, std::string_view(info.run_key));
+    }
     run_insert.step();
     m.run_id = sqlite3_last_insert_rowid(m.db);
     m.run(m.commit);

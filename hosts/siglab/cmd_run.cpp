@@ -9,6 +9,7 @@
 #include "db/experiment_db.hpp"
 #include "run/session.hpp"
 #include "run/trainer.hpp"
+#include "sweep/manifest.hpp"
 
 #include <unistd.h>
 
@@ -35,6 +36,8 @@ std::string hostname() {
 
 struct Options {
   std::string config_path, db = "siglab.db";
+  std::string manifest;  // with index: the config is cell `index` of a sweep manifest
+  size_t index = 0;
   std::vector<std::string> sets, plugin_dirs;
   int64_t seed = -1;
   bool quiet = false;
@@ -43,8 +46,17 @@ struct Options {
 int run_experiment(const Options& o, const std::string& command_line) {
   // 1. The config and the plugins: any error here is the user's, and nothing is written.
   std::unique_ptr<run::Session> session;
+  std::string run_key;
   try {
-    nlohmann::json raw = run::load_json_file(o.config_path);
+    nlohmann::json raw;
+    if (!o.manifest.empty()) {
+      const auto cell = sweep::read_manifest_cell(o.manifest, o.index);
+      raw = cell.config;
+      run_key = cell.key;
+    } else {
+      if (o.config_path.empty()) throw run::ConfigError("give a CONFIG file, or --manifest M --index I");
+      raw = run::load_json_file(o.config_path);
+    }
     if (!raw.is_object()) throw run::ConfigError(o.config_path + ": the config must be a JSON object");
     for (const auto& s : o.sets) run::apply_override(raw, s);
     if (o.seed >= 0) raw["seed"] = o.seed;
@@ -76,6 +88,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
     info.host_version = kVersion;
     info.command_line = command_line;
     info.total_timesteps = config.trainer.total_timesteps;
+    info.run_key = run_key;
     writer = std::make_unique<db::RunWriter>(*database, info);
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
@@ -131,9 +144,13 @@ int run_experiment(const Options& o, const std::string& command_line) {
 Command add_run_command(CLI::App& app, const std::string& command_line) {
   auto* cmd = app.add_subcommand("run", "Run one experiment from a JSON config into the database");
   auto o = std::make_shared<Options>();
-  cmd->add_option("config", o->config_path, "Run config (JSON), e.g. experiments/quickstart.json")->required();
-  cmd->add_option("--set", o->sets, "Override a config key: dotted.key=value (JSON value, else a string); repeatable");
-  cmd->add_option("--seed", o->seed, "Override the config's seed");
+  auto* config = cmd->add_option("config", o->config_path, "Run config (JSON), e.g. experiments/quickstart.json");
+  auto* set = cmd->add_option("--set", o->sets, "Override a config key: dotted.key=value (JSON value, else a string); repeatable");
+  auto* seed = cmd->add_option("--seed", o->seed, "Override the config's seed");
+  // A manifest cell is run exactly as expanded: its key names that config, so no overrides.
+  auto* manifest = cmd->add_option("--manifest", o->manifest, "Sweep manifest (siglab sweep expand); run cell --index")
+                       ->excludes(config)->excludes(set)->excludes(seed);
+  cmd->add_option("--index", o->index, "The manifest cell to run (0-based line number)")->needs(manifest);
   cmd->add_option("--db", o->db, "Database file (created if missing)")->capture_default_str();
   cmd->add_option("--plugin-dir", o->plugin_dirs, "Also load plugins from this directory or file (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No progress line or summary");

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace siglab::cli {
 
@@ -17,5 +18,15 @@ Command add_plugins_command(CLI::App& app);
 Command add_run_command(CLI::App& app, const std::string& command_line);
 Command add_query_command(CLI::App& app);
 Command add_demo_command(CLI::App& app, const std::string& command_line);
+Command add_merge_command(CLI::App& app);
+// siglab sweep {expand, run, slurm}; the three below are its parts (cmd_sweep*.cpp).
+Command add_sweep_command(CLI::App& app);
+Command add_sweep_run(CLI::App& sweep);
+Command add_sweep_slurm(CLI::App& sweep);
+
+// Merges inputs into out and checks the result (siglab merge; also sweep run --merge).
+int merge_into(const std::string& out, const std::vector<std::string>& inputs, bool quiet);
+// The running siglab executable (/proc/self/exe): what sweep workers and array tasks run.
+std::string self_executable();
 
 }  // namespace siglab::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   auto run = siglab::cli::add_run_command(app, command_line);
   auto query = siglab::cli::add_query_command(app);
   auto demo = siglab::cli::add_demo_command(app, command_line);
+  auto sweep = siglab::cli::add_sweep_command(app);
+  auto merge = siglab::cli::add_merge_command(app);
 
   try {
     app.parse(argc, argv);
@@ -27,5 +29,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(run.command)) return run.run();
   if (app.got_subcommand(query.command)) return query.run();
   if (app.got_subcommand(demo.command)) return demo.run();
+  if (app.got_subcommand(sweep.command)) return sweep.run();
+  if (app.got_subcommand(merge.command)) return merge.run();
   return siglab::cli::kExitUsage;
 }

@@ -23,7 +23,7 @@ const std::vector<std::pair<std::string, std::string>> kPublicNames = {
     {"runs",
      "run_id, run_uuid, experiment_id, algorithm, env, generator, seed, config_json, plugins, host, "
      "git_revision, host_version, command_line, switch_mode, status, failure_reason, started_at, "
-     "finished_at, heartbeat_at, env_steps, total_timesteps"},
+     "finished_at, heartbeat_at, env_steps, total_timesteps, run_key, mcac, avm"},
     {"scalars", "run_id, timestep, env_steps, key, value"},
     {"events", "run_id, timestep, env_steps, kind, payload"},
     {"episodes", "run_id, timestep, env_steps, kind, return, length, success"},
@@ -34,20 +34,24 @@ const std::vector<std::pair<std::string, std::string>> kPublicNames = {
     {"run_status",
      "run_id, run_uuid, experiment, algorithm, env, generator, switch_mode, seed, status, "
      "stored_status, heartbeat_age_s, failure_reason, started_at, finished_at, heartbeat_at, "
-     "env_steps, total_timesteps"},
+     "env_steps, total_timesteps, run_key, mcac, avm"},
     {"v_eval", "run_id, eval_round, timestep, env_steps, mean_return, std_return, success_rate, n_episodes"},
     {"v_env_steps", "run_id, algorithm, env, generator, switch_mode, seed, status, env_steps, "
                     "total_timesteps, switch_timestep, switch_env_steps"},
     {"v_steps_to_threshold", "run_id, algorithm, env, generator, switch_mode, seed, status, "
                              "threshold, timestep, env_steps, reached"},
     {"v_reduction_ratio", "experiment_id, experiment, algorithm, env, generator, switch_mode, k0, k1, "
-                          "delta, n0, n0_success, n1, n1_success"},
+                          "delta, n0, n0_success, n1, n1_success, mcac, avm, k0_se, k1_se"},
     {"v_switch_ablation",
      "experiment, algorithm, env, generator, fixed_n, fixed_switch_timestep, fixed_env_steps, "
      "fixed_success_rate, adaptive_n, adaptive_switch_timestep, adaptive_env_steps, "
      "adaptive_success_rate"},
     {"v_curve", "algorithm, env, generator, switch_mode, timestep, env_steps, n_seeds, mean_success, "
-                "stderr_success, mean_return, stderr_return"},
+                "stderr_success, mean_return, stderr_return, mcac, avm"},
+    {"v_avm_ablation", "experiment, algorithm, mcac, env, generator, switch_mode, with_n, with_success, "
+                       "with_kappa, with_env_steps_to_threshold, with_env_steps_to_threshold_se, without_n, "
+                       "without_success, without_kappa, without_env_steps_to_threshold, "
+                       "without_env_steps_to_threshold_se"},
 };
 
 void make_raw_file(const std::string& path, const std::string& sql) {
@@ -63,7 +67,7 @@ TEST_CASE("open creates every public table and view with its columns", "[db]") {
   TempDir tmp;
   auto db = Database::open(tmp.file("x.db"));
   CHECK(db.schema_version() == Database::current_schema_version());
-  CHECK(Database::current_schema_version() == 1);
+  CHECK(Database::current_schema_version() == 2);
   for (const auto& [name, columns] : kPublicNames) {
     INFO(name);
     CHECK_NOTHROW(test::rows(db, "SELECT " + columns + " FROM " + name + " LIMIT 0"));
@@ -86,7 +90,7 @@ TEST_CASE("reopening a current database changes nothing", "[db]") {
   }
   for (int i = 0; i < 3; ++i) {
     auto db = Database::open(path);
-    CHECK(db.schema_version() == 1);
+    CHECK(db.schema_version() == 2);
     CHECK(test::text(db, "SELECT group_concat(sql, ';') FROM sqlite_schema") == schema_before);
     CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
     CHECK(test::text(db, "SELECT name FROM experiments") == "kept");
@@ -158,7 +162,7 @@ TEST_CASE("a database written by a newer schema is refused and left alone", "[db
       FAIL("newer schema accepted");
     } catch (const DbError& e) {
       CHECK(std::string(e.what()) ==
-            path + ": database schema version 7 is newer than this siglab (1); upgrade siglab");
+            path + ": database schema version 7 is newer than this siglab (2); upgrade siglab");
     }
   }
   sqlite3* raw = nullptr;
@@ -216,7 +220,7 @@ TEST_CASE("a moved Database keeps its connection", "[db]") {
   TempDir tmp;
   auto a = Database::open(tmp.file("m.db"));
   Database b = std::move(a);
-  CHECK(b.schema_version() == 1);
+  CHECK(b.schema_version() == 2);
   a = Database::open(tmp.file("n.db"));
   CHECK(a.path() == tmp.file("n.db"));
 }

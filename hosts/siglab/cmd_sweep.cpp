@@ -1,0 +1,61 @@
+// siglab sweep: a grid of runs from a sweep file. `expand` writes the manifest (one cell per
+// line, each with its stable key); `run` (cmd_sweep_run.cpp) runs it with local workers;
+// `slurm` (cmd_sweep_slurm.cpp) writes a job array that runs it on a cluster.
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+#include "sweep/manifest.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace siglab::cli {
+
+std::string self_executable() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("siglab") : exe.string();
+}
+
+namespace {
+
+Command add_sweep_expand(CLI::App& sweep) {
+  auto* cmd = sweep.add_subcommand("expand", "Expand a sweep file into a manifest (JSON lines, one cell each)");
+  struct Options {
+    std::string sweep_file, out;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("sweep", o->sweep_file, "Sweep file (JSON): base config + axes")->required();
+  cmd->add_option("--out", o->out, "Manifest file to write (default: standard output)");
+  return {cmd, [o] {
+            try {
+              const auto cells = sweep::expand_file(o->sweep_file);
+              if (o->out.empty()) {
+                for (const auto& c : cells) std::cout << sweep::manifest_line(c) << "\n";
+              } else {
+                sweep::write_manifest(o->out, cells);
+                std::cerr << "siglab sweep: " << cells.size() << " cells -> " << o->out << "\n";
+              }
+              return kExitOk;
+            } catch (const std::exception& e) {
+              std::cerr << "siglab sweep expand: " << e.what() << "\n";
+              return kExitUsage;
+            }
+          }};
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "Run a grid of experiments: expand, run locally, or write a Slurm array");
+  cmd->require_subcommand(1);
+  const std::vector<Command> parts = {add_sweep_expand(*cmd), add_sweep_run(*cmd), add_sweep_slurm(*cmd)};
+  return {cmd, [cmd, parts] {
+            for (const auto& p : parts)
+              if (cmd->got_subcommand(p.command)) return p.run();
+            return kExitUsage;
+          }};
+}
+
+}  // namespace siglab::cli
