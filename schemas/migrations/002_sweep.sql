@@ -24,8 +24,10 @@ CREATE INDEX runs_by_key ON runs(run_key, status);
 -- STRICT read fail; anything but true/false/0/1 reads as NULL.
 ALTER TABLE runs ADD COLUMN mcac INTEGER GENERATED ALWAYS AS (
   CASE json_extract(config_json, '$.algorithm.config.mcac') WHEN 1 THEN 1 WHEN 0 THEN 0 END) VIRTUAL;
+-- AVM belongs to a generator: a run without one has no AVM to switch on or off.
 ALTER TABLE runs ADD COLUMN avm INTEGER GENERATED ALWAYS AS (
-  CASE json_extract(config_json, '$.generator.config.avm') WHEN 1 THEN 1 WHEN 0 THEN 0 END) VIRTUAL;
+  CASE WHEN generator <> 'none' THEN
+    CASE json_extract(config_json, '$.generator.config.avm') WHEN 1 THEN 1 WHEN 0 THEN 0 END END) VIRTUAL;
 
 DROP VIEW run_status;
 DROP VIEW v_env_steps;

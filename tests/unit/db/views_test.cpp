@@ -20,6 +20,8 @@ struct SyntheticRun {
   int64_t final_env_steps = 1000;
   std::optional<int64_t> switch_at = std::nullopt;  // timestep of the 'switch' event
   RunStatus status = RunStatus::Finished;
+  std::optional<bool> mcac = std::nullopt;  // algorithm.config.mcac in the stored config
+  std::optional<bool> avm = std::nullopt;   // generator.config.avm
 };
 
 // Writes one run: 4 eval episodes per round, a fraction `success` of them successful; env_steps
@@ -30,6 +32,10 @@ int64_t write_run(Database& db, const SyntheticRun& s) {
   info.generator = s.generator;
   info.switch_mode = s.switch_mode;
   info.seed = s.seed;
+  // runs.mcac and runs.avm are read from the stored config, as siglab run stores it.
+  auto flag = [](std::optional<bool> b) { return b ? (*b ? "true" : "false") : "null"; };
+  info.config_json = std::string(R"({"algorithm":{"name":"sac","config":{"mcac":)") + flag(s.mcac) +
+                     R"(}},"generator":{"config":{"avm":)" + flag(s.avm) + "}}}";
   RunWriter w(db, info);
   for (size_t i = 0; i < s.success_by_round.size(); ++i) {
     const int64_t t = 100 * static_cast<int64_t>(i + 1);
@@ -140,5 +146,56 @@ TEST_CASE("steps to threshold, reduction ratio and switch ablation on a syntheti
         CHECK_THAT(row.back(), !Catch::Contains("CORRELATED"));
       }
     }
+  }
+}
+
+TEST_CASE("MCAC and AVM variants are separate rows, each against its own baseline", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("variants.db"));
+  // SAC baseline (kappa 1000) and SAC+MCAC ("SM") baseline (kappa 800), two seeds each.
+  for (uint64_t seed : {1, 2}) {
+    write_run(db, {.seed = seed, .success_by_round = {1}, .final_env_steps = 1000, .mcac = false});
+    write_run(db, {.seed = seed, .success_by_round = {1}, .final_env_steps = 800, .mcac = true});
+  }
+  // SM + SIG with AVM: kappa 400 and 600 (mean 500, se 100); without AVM: 600 and one failure.
+  write_run(db, {.generator = "sig", .switch_mode = "adaptive", .seed = 1, .success_by_round = {0, 1},
+                 .final_env_steps = 400, .switch_at = 100, .mcac = true, .avm = true});
+  write_run(db, {.generator = "sig", .switch_mode = "adaptive", .seed = 2, .success_by_round = {0, 0, 1},
+                 .final_env_steps = 600, .switch_at = 100, .mcac = true, .avm = true});
+  write_run(db, {.generator = "sig", .switch_mode = "adaptive", .seed = 1, .success_by_round = {0, 0, 0, 1},
+                 .final_env_steps = 600, .switch_at = 100, .mcac = true, .avm = false});
+  write_run(db, {.generator = "sig", .switch_mode = "adaptive", .seed = 2, .success_by_round = {0, 0},
+                 .final_env_steps = 900, .switch_at = 100, .mcac = true, .avm = false});
+  // door: a SIG run whose experiment has no door baseline at all.
+  write_run(db, {.env = "door", .generator = "sig", .switch_mode = "adaptive", .seed = 1,
+                 .success_by_round = {1}, .final_env_steps = 300, .switch_at = 100, .mcac = true, .avm = true});
+
+  SECTION("v_reduction_ratio: delta against the baseline with the same mcac") {
+    auto r = test::rows(db, "SELECT env, mcac, avm, k0, k1, round(delta, 6), n1, n1_success, round(k0_se, 6), "
+                            "round(k1_se, 6) FROM v_reduction_ratio ORDER BY env, avm DESC");
+    CHECK(r == std::vector<std::vector<std::string>>{
+                   // no baseline in this experiment: listed, delta not reported
+                   {"door", "1", "1", "NULL", "300.0", "NULL", "1", "1", "NULL", "NULL"},
+                   // (800 - 500) / 800; k1 over the two successful seeds, se = |400-600|/2
+                   {"lift", "1", "1", "800.0", "500.0", "0.375", "2", "2", "0.0", "100.0"},
+                   // without AVM only one seed reached the threshold: kappa 600, no se
+                   {"lift", "1", "0", "800.0", "600.0", "0.25", "2", "1", "0.0", "NULL"}});
+  }
+
+  SECTION("v_avm_ablation: with and without AVM side by side") {
+    auto r = test::rows(db, "SELECT env, mcac, with_n, with_success, with_kappa, with_env_steps_to_threshold, "
+                            "round(with_env_steps_to_threshold_se, 6), without_n, without_success, "
+                            "without_kappa, without_env_steps_to_threshold FROM v_avm_ablation ORDER BY env");
+    CHECK(r == std::vector<std::vector<std::string>>{
+                   {"door", "1", "1", "1", "300.0", "100.0", "NULL", "0", "0", "NULL", "NULL"},
+                   // steps to threshold: 200 and 300 with AVM (se 50); 400 and never without
+                   {"lift", "1", "2", "2", "500.0", "250.0", "50.0", "2", "1", "600.0", "400.0"}});
+  }
+
+  SECTION("v_curve and v_switch_ablation keep the variants apart") {
+    CHECK(test::integer(db, "SELECT count(*) FROM v_curve WHERE env = 'lift' AND generator = 'none' "
+                            "AND timestep = 100") == 2);  // SAC and SM
+    CHECK(test::rows(db, "SELECT avm, adaptive_n FROM v_switch_ablation WHERE env = 'lift' ORDER BY avm") ==
+          std::vector<std::vector<std::string>>{{"0", "2"}, {"1", "2"}});
   }
 }
