@@ -16,7 +16,7 @@ using run::ConfigError;
 
 // Named axes in the order they apply; dotted keys come after them, "seed" last.
 const std::vector<std::string> kNamedAxes = {"algorithm", "task", "generator", "switch", "avm"};
-const std::set<std::string> kTopLevel = {"experiment", "description", "base", "axes", "exclude"};
+const std::set<std::string> kTopLevel = {"experiment", "description", "base", "axes", "exclude", "rules"};
 
 struct Axis {
   std::string name;
@@ -109,29 +109,61 @@ json load_base(const json& sweep, const std::string& base_dir, const std::string
   return raw;
 }
 
+// A partial assignment of axis values ("exclude" entries, rules' "when"); a list means any of.
+void check_matcher(const json& m, const std::vector<Axis>& axes, const std::string& where) {
+  if (!m.is_object() || m.empty()) throw ConfigError(where + " must be an object of axis values");
+  for (const auto& [name, v] : m.items()) {
+    const bool known = std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
+    if (!known) throw ConfigError(where + "." + name + " is not an axis of this sweep");
+  }
+}
+
+bool matches(const json& cell_axes, const json& m) {
+  for (const auto& [name, v] : m.items()) {
+    const json& have = cell_axes.at(name);
+    const bool ok = v.is_array() ? std::find(v.begin(), v.end(), have) != v.end() : have == v;
+    if (!ok) return false;
+  }
+  return true;
+}
+
 std::vector<json> read_excludes(const json& sweep, const std::vector<Axis>& axes, const std::string& origin) {
   if (!sweep.contains("exclude")) return {};
   if (!sweep["exclude"].is_array()) throw ConfigError(origin + ": \"exclude\" must be a list of objects");
   std::vector<json> out;
   for (size_t i = 0; i < sweep["exclude"].size(); ++i) {
-    const json& e = sweep["exclude"][i];
-    const std::string where = origin + ": exclude[" + std::to_string(i) + "]";
-    if (!e.is_object() || e.empty()) throw ConfigError(where + " must be an object of axis values");
-    for (const auto& [name, v] : e.items()) {
-      const bool known = std::any_of(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
-      if (!known) throw ConfigError(where + "." + name + " is not an axis of this sweep");
-    }
-    out.push_back(e);
+    check_matcher(sweep["exclude"][i], axes, origin + ": exclude[" + std::to_string(i) + "]");
+    out.push_back(sweep["exclude"][i]);
   }
   return out;
 }
 
 bool excluded(const json& cell_axes, const std::vector<json>& excludes) {
-  return std::any_of(excludes.begin(), excludes.end(), [&](const json& e) {
-    for (const auto& [name, v] : e.items())
-      if (cell_axes.at(name) != v) return false;
-    return true;
-  });
+  return std::any_of(excludes.begin(), excludes.end(), [&](const json& e) { return matches(cell_axes, e); });
+}
+
+// Rules: [{"when": {axis: value(s)}, "set": {"dotted.key": value}}], inline or in a file (shared
+// by several sweeps, e.g. the paper's T_task per algorithm group and task).
+std::vector<json> read_rules(const json& sweep, const std::vector<Axis>& axes, const std::string& base_dir,
+                             const std::string& origin) {
+  if (!sweep.contains("rules")) return {};
+  json rules = sweep["rules"];
+  std::string where = origin + ": rules";
+  if (rules.is_string()) {
+    std::filesystem::path p = rules.get<std::string>();
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    where = p.string();
+    rules = run::load_json_file(p.string());
+  }
+  if (!rules.is_array()) throw ConfigError(where + ": rules must be a list of {\"when\", \"set\"} objects");
+  for (size_t i = 0; i < rules.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    const json& r = rules[i];
+    if (!r.is_object() || !r.contains("when") || !r.contains("set") || !r["set"].is_object())
+      throw ConfigError(at + " must be {\"when\": {axis: value}, \"set\": {\"dotted.key\": value}}");
+    check_matcher(r["when"], axes, at + ".when");
+  }
+  return rules.get<std::vector<json>>();
 }
 
 }  // namespace
@@ -144,6 +176,7 @@ std::vector<Cell> expand(const json& sweep, const std::string& base_dir, const s
   const json base = load_base(sweep, base_dir, origin);
   const std::vector<Axis> axes = read_axes(sweep, origin);
   const std::vector<json> excludes = read_excludes(sweep, axes, origin);
+  const std::vector<json> rules = read_rules(sweep, axes, base_dir, origin);
 
   std::vector<Cell> cells;
   std::set<std::string> seen;
@@ -159,6 +192,13 @@ std::vector<Cell> expand(const json& sweep, const std::string& base_dir, const s
           for (auto& o : overrides_for(axes[a].name, axes[a].values[at[a]], raw)) {
             run::apply_override(raw, o);
             cell.overrides.push_back(std::move(o));
+          }
+        }
+        for (const auto& r : rules) {
+          if (!matches(cell.axes, r["when"])) continue;
+          for (const auto& [key, v] : r["set"].items()) {
+            cell.overrides.push_back(assign(key, v));
+            run::apply_override(raw, cell.overrides.back());
           }
         }
         cell.config = run::resolve_run_config(raw).resolved;

@@ -12,8 +12,11 @@
 //     "algorithm.config.mcac": [false, true],      any dotted config key
 //     "seed":      [1, 2, 3]
 //   },
-//   "exclude": [{"generator": "none", "switch": "adaptive"}]   cells matching every listed axis value
-// }
+//   "exclude": [{"generator": "none", "switch": "adaptive"}],  cells matching every listed axis value
+//   "rules": [{"when": {"task": "lift", "algorithm": ["sac", "td3"]},    after the axes, in order:
+//              "set": {"trainer.total_timesteps": 200000}}]            per-cell settings (or a path
+// }                                                                      to a JSON file of rules)
+// In "exclude" and "when", a list of values means any of them.
 // Axes apply in a fixed order (algorithm, task, generator, switch, avm, dotted keys sorted, seed
 // last), so a dotted key under algorithm.config lands on the algorithm the algorithm axis chose.
 // A component named by a string keeps the base's config for it only if the base names the same

@@ -6,7 +6,7 @@
 
 using namespace siglab::test;
 
-TEST_CASE("siglab merge: twice adds nothing; integrity and foreign keys are checked", "[e2e][merge]") {
+TEST_CASE("siglab merge: twice adds nothing, integrity and foreign keys are checked", "[e2e][merge]") {
   TempDir dir("merge-cli");
   std::vector<std::string> files;
   for (int seed : {1, 2, 3}) {

@@ -84,7 +84,7 @@ TEST_CASE("a local sweep survives failing cells, and reruns skip the finished on
                                   "ORDER BY status") == Rows{{"failed", "4", "2"}, {"finished", "4", "4"}});
 }
 
-TEST_CASE("a worker killed with SIGKILL fails its cell with the signal; the others finish", "[e2e][sweep]") {
+TEST_CASE("a worker killed with SIGKILL fails its cell with the signal, the others finish", "[e2e][sweep]") {
   TempDir dir("sweep-kill");
   const auto sweep = write_sweep(dir, {{"trainer.total_timesteps", {2000, 100000000}}, {"seed", {1}}});
   auto sweep_run = std::async(std::launch::async, [&] {

@@ -112,3 +112,23 @@ TEST_CASE("describe names a cell by its axis values", "[sweep]") {
   CHECK(siglab::sweep::describe(cells[0]) == "algorithm=sac seed=4");
   CHECK(siglab::sweep::describe(grid(json::object())[0]) == "(base)");
 }
+
+TEST_CASE("rules set keys per cell after the axes; a list in when means any of", "[sweep]") {
+  const json rules = json::parse(R"([
+    {"when": {"task": "lift", "algorithm": ["sac", "td3"]}, "set": {"trainer.total_timesteps": 200}},
+    {"when": {"task": "lift"}, "set": {"trainer.schedule.switch_at": 100}}])");
+  const auto cells = grid({{"algorithm", {"sac", "td3", "random"}}, {"task", {"lift", "door"}}}, {{"rules", rules}});
+  REQUIRE(cells.size() == 6);
+  for (const auto& c : cells) {
+    INFO(siglab::sweep::describe(c));
+    const bool lift = c.axes["task"] == "lift";
+    const bool fast = c.axes["algorithm"] != "random";
+    CHECK(c.config["trainer"]["total_timesteps"] == (lift && fast ? 200 : 100));
+    CHECK(c.config["trainer"]["schedule"]["switch_at"] == (lift ? 100 : 50));
+  }
+  CHECK(cells[0].overrides.back() == "trainer.schedule.switch_at=100");
+  CHECK_THROWS_WITH(grid({{"seed", {1}}}, {{"rules", json::parse(R"([{"when": {"task": "x"}, "set": {}}])")}}),
+                    Catch::Contains("rules[0].when.task is not an axis"));
+  CHECK_THROWS_WITH(grid({{"seed", {1}}}, {{"rules", json::parse(R"([{"set": {}}])")}}),
+                    Catch::Contains("rules[0] must be"));
+}
