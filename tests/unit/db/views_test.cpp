@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "db_test_support.hpp"
@@ -197,5 +199,41 @@ TEST_CASE("MCAC and AVM variants are separate rows, each against its own baselin
                             "AND timestep = 100") == 2);  // SAC and SM
     CHECK(test::rows(db, "SELECT avm, adaptive_n FROM v_switch_ablation WHERE env = 'lift' ORDER BY avm") ==
           std::vector<std::vector<std::string>>{{"0", "2"}, {"1", "2"}});
+  }
+}
+
+TEST_CASE("experiments/table2.sql reports delta, and N/A where the baseline never succeeds", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("table2.db"));
+  // lift: baseline kappa 1000 (both seeds succeed), SIG kappa 600 -> 40.00%.
+  // door: the baseline never reaches the threshold -> N/A, though SIG does.
+  for (uint64_t seed : {1, 2}) {
+    write_run(db, {.seed = seed, .success_by_round = {0, 1}, .final_env_steps = 1000, .mcac = false});
+    write_run(db, {.generator = "sig", .switch_mode = "adaptive", .seed = seed, .success_by_round = {1},
+                   .final_env_steps = 600, .switch_at = 100, .mcac = false, .avm = true});
+    write_run(db, {.env = "door", .seed = seed, .success_by_round = {0, 0.5}, .final_env_steps = 1000,
+                   .mcac = false});
+    write_run(db, {.env = "door", .generator = "sig", .switch_mode = "adaptive", .seed = seed,
+                   .success_by_round = {1}, .final_env_steps = 500, .switch_at = 100, .mcac = false, .avm = true});
+  }
+  db.exec("UPDATE experiments SET name = 'table2'");
+  std::ifstream f(std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments/table2.sql");
+  REQUIRE(f);
+  const std::string sql((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  auto r = test::rows(db, sql);
+  CHECK(r == std::vector<std::vector<std::string>>{
+                 {"sac", "door", "sig", "adaptive", "NULL", "NULL", "500.0", "0.0", "N/A", "0/2", "2/2"},
+                 {"sac", "lift", "sig", "adaptive", "1000.0", "0.0", "600.0", "0.0", "40.00%", "2/2", "2/2"}});
+}
+
+TEST_CASE("every ready query in experiments/ runs on a fresh database", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("q.db"));
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments")) {
+    if (e.path().extension() != ".sql") continue;
+    INFO(e.path().string());
+    std::ifstream f(e.path());
+    const std::string sql((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK_NOTHROW(test::rows(db, sql));
   }
 }
