@@ -18,6 +18,15 @@ std::string self_executable() {
   return ec ? std::string("siglab") : exe.string();
 }
 
+std::vector<std::string> plugin_dir_args(const std::vector<std::string>& dirs) {
+  std::vector<std::string> args;
+  for (const auto& d : dirs) {
+    args.push_back("--plugin-dir");
+    args.push_back(std::filesystem::absolute(d).string());
+  }
+  return args;
+}
+
 namespace {
 
 Command add_sweep_expand(CLI::App& sweep) {

@@ -72,11 +72,7 @@ int run_sweep(const Options& o) {
   }
   lo.siglab = self_executable();
   lo.jobs = o.jobs;
-  // Workers may start elsewhere than here: plugin directories travel as absolute paths.
-  for (const auto& d : o.plugin_dirs) {
-    lo.run_args.push_back("--plugin-dir");
-    lo.run_args.push_back(fs::absolute(d).string());
-  }
+  lo.run_args = plugin_dir_args(o.plugin_dirs);
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);

@@ -31,10 +31,7 @@ int write_slurm(Options o) {
     auto& so = o.slurm;
     so.out_dir = fs::absolute(so.out_dir).lexically_normal().string();
     so.siglab = self_executable();
-    for (const auto& d : o.plugin_dirs) {
-      so.run_args.push_back("--plugin-dir");
-      so.run_args.push_back(fs::absolute(d).string());
-    }
+    so.run_args = plugin_dir_args(o.plugin_dirs);
     fs::create_directories(fs::path(so.out_dir) / "results");
     fs::create_directories(fs::path(so.out_dir) / "logs");
     sweep::write_manifest((fs::path(so.out_dir) / "manifest.jsonl").string(), cells);

@@ -28,5 +28,7 @@ Command add_sweep_slurm(CLI::App& sweep);
 int merge_into(const std::string& out, const std::vector<std::string>& inputs, bool quiet);
 // The running siglab executable (/proc/self/exe): what sweep workers and array tasks run.
 std::string self_executable();
+// "--plugin-dir ABS" for each directory: what every worker or array task is given, wherever it starts.
+std::vector<std::string> plugin_dir_args(const std::vector<std::string>& dirs);
 
 }  // namespace siglab::cli
