@@ -65,6 +65,9 @@ std::string slurm_script(const std::vector<Cell>& cells, const std::vector<size_
   s += "# The run writes to node-local scratch: SQLite's WAL must not live on a network filesystem.\n";
   s += "scratch=\"$(mktemp -d \"${TMPDIR:-/tmp}/siglab-cell.XXXXXX\")\"\n";
   s += "trap 'rm -rf \"$scratch\"' EXIT\n";
+  // At the time limit Slurm sends SIGTERM to the whole step. With a handler (not the default)
+  // bash waits for siglab, which records the run as interrupted, and then still moves the file.
+  s += "trap 'echo \"siglab array task: SIGTERM (time limit or scancel)\" >&2' TERM\n";
   s += "db=\"$scratch/$key.db\"\n";
   std::string args;
   for (const auto& a : o.run_args) {

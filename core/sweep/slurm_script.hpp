@@ -1,6 +1,7 @@
 // The Slurm launcher: a job-array script whose task I runs manifest cell I into its own database
 // file on node-local scratch ($TMPDIR, else /tmp) and moves the file into the shared results
-// directory when the run ends, finished or not. The database is never written over NFS.
+// directory when the run ends, finished, failed or interrupted at the time limit. The database is
+// never written over NFS.
 #pragma once
 
 #include "sweep/sweep_file.hpp"

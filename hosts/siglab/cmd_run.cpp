@@ -57,7 +57,8 @@ int run_experiment(const Options& o, const std::string& command_line) {
       if (o.config_path.empty()) throw run::ConfigError("give a CONFIG file, or --manifest M --index I");
       raw = run::load_json_file(o.config_path);
     }
-    if (!raw.is_object()) throw run::ConfigError(o.config_path + ": the config must be a JSON object");
+    if (!raw.is_object())
+      throw run::ConfigError((o.manifest.empty() ? o.config_path : o.manifest) + ": the config must be a JSON object");
     for (const auto& s : o.sets) run::apply_override(raw, s);
     if (o.seed >= 0) raw["seed"] = o.seed;
     auto config = run::resolve_run_config(raw);

@@ -21,7 +21,10 @@ std::string cell_db(const TempDir& dir, const std::string& key) { return dir.fil
 
 // The pid of the process whose command line has `arg` as one argument, or -1.
 pid_t find_process_with_arg(const std::string& arg) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
+  // Processes come and go while we look: error codes, not exceptions.
+  std::error_code ec;
+  for (auto it = fs::directory_iterator("/proc", ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const auto& entry = *it;
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     const std::string cmdline = read_file(entry.path().string() + "/cmdline");

@@ -32,6 +32,7 @@ TEST_CASE("the job script runs one cell per task on scratch and moves its file",
   CHECK_THAT(s, Contains("out='/shared/it'\\''s here'\n"));  // quoted for bash
   CHECK_THAT(s, Contains("keys=(\nk0\nk1\nk2\n)"));
   CHECK_THAT(s, Contains("${TMPDIR:-/tmp}"));
+  CHECK_THAT(s, Contains("trap 'echo"));  // SIGTERM at the time limit: the file still moves
   CHECK_THAT(s, Contains("--index \"$i\" --db \"$db\" --quiet '--plugin-dir' '/p'"));
   CHECK_THAT(s, Contains("mv -f \"$part\" \"$out/results/$key.db\""));
   CHECK(slurm_result_path("/r", "abc") == "/r/results/abc.db");
