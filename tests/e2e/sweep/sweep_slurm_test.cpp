@@ -1,8 +1,9 @@
 // siglab sweep slurm against a real Slurm: a one-node cluster on localhost (munged, slurmctld,
 // slurmd from the Debian packages, run as root with a private slurm.conf and munge socket, no
 // cgroups), a job array submitted, waited for, its result files merged and checked. Skipped,
-// with the reason, only where the Slurm packages are not installed (or we are not root, which
-// the daemons need); .ci/run installs them through scripts/install-deps.sh.
+// with the reason, only where the Slurm packages are not installed; .ci/run installs them through
+// scripts/install-deps.sh. The daemons run as root (SlurmUser=root): elsewhere the test fails,
+// saying so, rather than passing without having tested anything.
 #include <catch2/catch.hpp>
 
 #include "sqlite_rows.hpp"
@@ -27,7 +28,6 @@ const std::vector<std::string> kDaemons = {"/usr/sbin/munged", "/usr/sbin/slurmc
 std::string why_not_runnable() {
   for (const auto& d : kDaemons)
     if (!fs::exists(d)) return d + " is not installed (apt-get install munge slurmctld slurmd slurm-client)";
-  if (geteuid() != 0) return "the Slurm daemons need root";
   return "";
 }
 
@@ -115,6 +115,7 @@ TEST_CASE("sweep slurm: a job array on a one-node cluster runs every cell into i
     SUCCEED("skipped: " + why);
     return;
   }
+  INFO("the one-node cluster runs its daemons as root; this process has euid " << geteuid());
   TempDir dir("sweep-slurm");
   LocalCluster cluster(dir);
   const bool idle = cluster.wait_idle(60);
