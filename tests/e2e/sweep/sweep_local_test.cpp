@@ -5,7 +5,10 @@
 #include "sqlite_rows.hpp"
 #include "sweep_support.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -122,4 +125,51 @@ TEST_CASE("a worker killed with SIGKILL fails its cell with the signal, the othe
   CHECK(query(long_db, "SELECT status, failure_reason FROM runs") ==
         Rows{{"failed", "worker killed by signal 9 (Killed)"}});
   CHECK(query_one(long_db, "PRAGMA integrity_check") == "ok");
+}
+
+TEST_CASE("SIGINT stops a sweep: workers are interrupted, recorded so, and the exit code is 130", "[e2e][sweep]") {
+  TempDir dir("sweep-int");
+  const auto sweep = write_sweep(dir, {{"seed", {1, 2, 3}}}, 100000000);
+  const std::string out = dir.file("sweep.out");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execl(kHost.c_str(), kHost.c_str(), "sweep", "run", sweep.c_str(), "--jobs", "2", "--db-dir",
+          dir.file("cells").c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Both workers have committed rows: the sweep is in full swing.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  size_t writing = 0;
+  while (writing < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    writing = 0;
+    if (!fs::exists(dir.file("cells/manifest.jsonl"))) continue;
+    for (const auto& k : manifest_keys(dir.file("cells/manifest.jsonl"))) {
+      try {
+        if (fs::exists(cell_db(dir, k)) && query_one(cell_db(dir, k), "SELECT count(*) FROM scalar_points") != "0")
+          ++writing;
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  REQUIRE(writing == 2);
+  REQUIRE(kill(pid, SIGINT) == 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  INFO(read_file(out));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_THAT(read_file(out), Catch::Contains("0 failed, interrupted (rerun to continue)"));
+  // The two that ran say so; the third never started. None counts as finished for a rerun.
+  size_t interrupted = 0;
+  for (const auto& k : manifest_keys(dir.file("cells/manifest.jsonl"))) {
+    if (!fs::exists(cell_db(dir, k))) continue;
+    CHECK(query(cell_db(dir, k), "SELECT status, failure_reason LIKE 'interrupted by SIGTERM%' FROM runs") ==
+          Rows{{"interrupted", "1"}});
+    ++interrupted;
+  }
+  CHECK(interrupted == 2);
 }
