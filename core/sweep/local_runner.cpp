@@ -4,6 +4,7 @@
 #include "db/run_keys.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,8 +47,13 @@ pid_t launch(const LocalOptions& o, const Cell& cell, const std::string& db_path
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid != 0) return pid;  // parent (or -1)
+  // If the sweep dies (even by SIGKILL), its workers get SIGTERM and record their runs as
+  // interrupted, instead of running on unseen beside the next sweep's retry of their cells.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(130);  // the sweep died before prctl took effect
   const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (out >= 0) {
