@@ -127,7 +127,12 @@ TEST_CASE("a worker killed with SIGKILL fails its cell with the signal, the othe
   CHECK(query_one(long_db, "PRAGMA integrity_check") == "ok");
 }
 
-TEST_CASE("SIGINT stops a sweep: workers are interrupted, recorded so, and the exit code is 130", "[e2e][sweep]") {
+TEST_CASE("a stopped or killed sweep interrupts its workers, and they record it", "[e2e][sweep]") {
+  // SIGINT: the sweep stops its workers and exits 130. SIGKILL: the workers learn it from the
+  // kernel (parent-death signal) and still close their runs, so nothing runs on unseen.
+  int sig = SIGINT;
+  SECTION("SIGINT") { sig = SIGINT; }
+  SECTION("SIGKILL") { sig = SIGKILL; }
   TempDir dir("sweep-int");
   const auto sweep = write_sweep(dir, {{"seed", {1, 2, 3}}}, 100000000);
   const std::string out = dir.file("sweep.out");
@@ -156,20 +161,35 @@ TEST_CASE("SIGINT stops a sweep: workers are interrupted, recorded so, and the e
     }
   }
   REQUIRE(writing == 2);
-  REQUIRE(kill(pid, SIGINT) == 0);
+  REQUIRE(kill(pid, sig) == 0);
   int status = 0;
   waitpid(pid, &status, 0);
   INFO(read_file(out));
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
-  CHECK_THAT(read_file(out), Catch::Contains("0 failed, interrupted (rerun to continue)"));
-  // The two that ran say so; the third never started. None counts as finished for a rerun.
-  size_t interrupted = 0;
-  for (const auto& k : manifest_keys(dir.file("cells/manifest.jsonl"))) {
-    if (!fs::exists(cell_db(dir, k))) continue;
-    CHECK(query(cell_db(dir, k), "SELECT status, failure_reason LIKE 'interrupted by SIGTERM%' FROM runs") ==
-          Rows{{"interrupted", "1"}});
-    ++interrupted;
+  if (sig == SIGINT) {
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK_THAT(read_file(out), Catch::Contains("0 failed, interrupted (rerun to continue)"));
+  } else {
+    CHECK(WIFSIGNALED(status));
   }
-  CHECK(interrupted == 2);
+  // The two that ran say so (a killed sweep's workers may need a moment); the third never
+  // started. None counts as finished for a rerun.
+  const auto keys = manifest_keys(dir.file("cells/manifest.jsonl"));
+  auto interrupted = [&] {
+    size_t n = 0;
+    for (const auto& k : keys) {
+      try {
+        if (fs::exists(cell_db(dir, k)) &&
+            query(cell_db(dir, k), "SELECT status, failure_reason LIKE 'interrupted by SIGTERM%' FROM runs") ==
+                Rows{{"interrupted", "1"}})
+          ++n;
+      } catch (const std::exception&) {
+        // busy: a worker is closing its file right now (the helper has no busy timeout)
+      }
+    }
+    return n;
+  };
+  for (int i = 0; i < 200 && interrupted() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(interrupted() == 2);
+  CHECK(find_process_with_arg(dir.file("cells/manifest.jsonl")) == -1);  // no worker left behind
 }
