@@ -12,6 +12,7 @@ packages=(
   libcli11-dev                           # the siglab command line
   catch2                                 # tests (v2)
   nlohmann-json3-dev                     # configs
+  chromium                               # renders siglab report's HTML in the e2e test (headless)
 )
 
 missing=()

@@ -1,12 +1,12 @@
-# The siglab command line: plugins, run, query (and more as the issues add them).
+# The siglab command line: plugins, run, query, demo, report (and more as the issues add them).
 # build_info.cpp is regenerated on every build so the recorded git revision is never stale.
 add_custom_target(siglab_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildInfo.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
-add_executable(siglab main.cpp cli_common.cpp cmd_plugins.cpp cmd_run.cpp cmd_query.cpp cmd_demo.cpp progress.cpp
+add_executable(siglab main.cpp cli_common.cpp cmd_plugins.cpp cmd_run.cpp cmd_query.cpp cmd_demo.cpp cmd_report.cpp progress.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(siglab siglab_build_info)
-target_link_libraries(siglab PRIVATE siglab_run siglab_db siglab_plugin CLI11::CLI11 SQLite::SQLite3)
+target_link_libraries(siglab PRIVATE siglab_run siglab_report siglab_db siglab_plugin CLI11::CLI11 SQLite::SQLite3)
 target_compile_definitions(siglab PRIVATE SIGLAB_PLUGIN_SUBDIR="${SIGLAB_PLUGIN_SUBDIR}")
 install(TARGETS siglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,5 +17,6 @@ Command add_plugins_command(CLI::App& app);
 Command add_run_command(CLI::App& app, const std::string& command_line);
 Command add_query_command(CLI::App& app);
 Command add_demo_command(CLI::App& app, const std::string& command_line);
+Command add_report_command(CLI::App& app);
 
 }  // namespace siglab::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   auto run = siglab::cli::add_run_command(app, command_line);
   auto query = siglab::cli::add_query_command(app);
   auto demo = siglab::cli::add_demo_command(app, command_line);
+  auto report = siglab::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);
@@ -27,5 +28,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(run.command)) return run.run();
   if (app.got_subcommand(query.command)) return query.run();
   if (app.got_subcommand(demo.command)) return demo.run();
+  if (app.got_subcommand(report.command)) return report.run();
   return siglab::cli::kExitUsage;
 }

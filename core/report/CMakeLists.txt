@@ -1,0 +1,19 @@
+# siglab_report: `siglab report` as a library (data from the database's views, statistics, SVG
+# plots, HTML and CSV), so tests check each part without going through the CLI.
+add_library(siglab_report STATIC
+  csv.cpp
+  curves.cpp
+  data.cpp
+  groups.cpp
+  html.cpp
+  report.cpp
+  section_aggregate.cpp
+  section_curves.cpp
+  section_interaction.cpp
+  section_losses.cpp
+  section_runs.cpp
+  stats.cpp
+  svg.cpp
+  table.cpp)
+target_include_directories(siglab_report PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(siglab_report PUBLIC siglab_db PRIVATE siglab_sdk nlohmann_json::nlohmann_json)

@@ -1,0 +1,41 @@
+// --format csv: one file per table, RFC 4180 quoting, full-precision numbers.
+#include "report/report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace siglab::report {
+namespace {
+
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';  // a quote inside a quoted field is doubled
+    q += c;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+std::vector<std::string> write_csv(const Report& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> written;
+  for (const auto& t : r.tables) {
+    const std::string path = (std::filesystem::path(dir) / (t.id + ".csv")).string();
+    std::ofstream out(path, std::ios::binary);
+    for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << quoted(t.columns[c]);
+    out << "\n";
+    for (const auto& row : t.rows) {
+      for (size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << quoted(row[c].csv_text());
+      out << "\n";
+    }
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace siglab::report

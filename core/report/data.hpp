@@ -1,0 +1,91 @@
+// What the report reads from an experiment database, through the public tables and views
+// (run_status, v_eval, v_env_steps, v_steps_to_threshold, v_reduction_ratio, v_switch_ablation,
+// scalars, timings). Columns are selected by name, so views that gain columns still read.
+#pragma once
+
+#include "db/experiment_db.hpp"
+
+#include <compare>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace siglab::report {
+
+// An algorithm group: the runs that differ only by seed (and task).
+struct GroupKey {
+  std::string experiment, algorithm, generator, switch_mode;
+  int avm = -1;  // generator.config.avm: 1 on, 0 off, -1 not in the config
+  auto operator<=>(const GroupKey&) const = default;
+  // "sac + sig (adaptive)", "sac + sig (adaptive, w/o AVM)", "random (fixed switch)".
+  std::string label(bool with_experiment) const;
+};
+
+struct RunRecord {
+  int64_t run_id = 0;
+  GroupKey group;
+  std::string env;
+  int64_t seed = 0;
+  std::string status;          // run_status.status: 'stale' for a dead 'running' run
+  std::string stored_status;   // runs.status
+  double heartbeat_age_s = 0;
+  std::string failure_reason;
+  int64_t env_steps = 0, total_timesteps = 0;  // kappa so far, T_task
+  std::string config_json;
+  std::optional<int64_t> switch_timestep, switch_env_steps;  // first 'switch' event
+  double threshold = 0;                        // the env's success threshold
+  bool reached = false;                        // v_steps_to_threshold.reached
+  std::optional<int64_t> steps_to_threshold;   // env_steps at the first eval round that reached it
+
+  bool finished() const { return stored_status == "finished"; }
+};
+
+struct EvalRound {
+  int64_t timestep = 0, env_steps = 0;
+  double success_rate = 0, mean_return = 0;  // NaN return when stored as NULL
+};
+
+struct Point {
+  int64_t timestep = 0;
+  double value = 0;  // NaN = stored NULL (a diverged loss)
+};
+
+// A row of v_reduction_ratio (paper table 2 and eq. 17).
+struct ReductionRow {
+  std::string experiment, algorithm, env, generator, switch_mode;
+  std::optional<double> k0, k1, delta, steps_to_threshold0, steps_to_threshold1;
+  int64_t n0 = 0, n0_success = 0, n1 = 0, n1_success = 0;
+};
+
+// One side (fixed or adaptive) of a v_switch_ablation row.
+struct AblationSide {
+  int64_t n = 0, no_switch = 0;
+  std::optional<double> switch_timestep, env_steps, success_rate, env_steps_to_threshold;
+};
+struct SwitchAblationRow {
+  std::string experiment, algorithm, env, generator;
+  AblationSide fixed, adaptive;
+};
+
+struct ReportData {
+  std::string db_path;
+  std::optional<std::string> experiment;             // the filter, if any
+  std::vector<std::string> experiments;               // names present after filtering
+  std::vector<RunRecord> runs;                        // by run_id
+  std::map<int64_t, std::vector<EvalRound>> evals;    // run_id -> rounds by timestep
+  std::map<int64_t, std::map<std::string, std::vector<Point>>> scalars;  // run_id -> key -> points
+  std::map<int64_t, std::map<std::string, double>> timings;  // run_id -> phase -> total seconds
+  std::vector<ReductionRow> reduction;
+  std::vector<SwitchAblationRow> switch_ablation;
+};
+
+// The scalar keys the report plots (what SIG logs for its switch rule, spec/sig.md).
+inline const std::vector<std::string> kLossKeys = {"L_ssg", "mu_t", "sigma_t"};
+
+// Reads everything the report needs in one read transaction (a consistent snapshot while runs
+// are still writing). Throws db::DbError naming the file.
+ReportData load(const db::Database& db, const std::optional<std::string>& experiment);
+
+}  // namespace siglab::report

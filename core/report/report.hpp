@@ -1,0 +1,34 @@
+// siglab report: one self-contained HTML page (or a folder of CSV files) from an experiment
+// database: learning curves, SIG's loss and switch statistics, the paper's table 2 and ablations,
+// rliable aggregates, and the run list with config differences and the compute split.
+#pragma once
+
+#include "report/data.hpp"
+#include "report/html.hpp"
+#include "report/table.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace siglab::report {
+
+struct Options {
+  std::optional<std::string> experiment;  // only this experiment's runs
+  double smooth = 0.0;                    // debiased EMA weight for the curves, in [0, 1)
+  int resamples = 2000;                   // stratified bootstrap replicates
+  uint64_t seed = 2021;                   // bootstrap seed: the same report every time
+};
+
+struct Report {
+  std::vector<Section> sections;
+  std::vector<Table> tables;  // every table of the report, in order, for --format csv
+};
+
+Report build_report(const ReportData& d, const Options& o);
+std::string render_html(const ReportData& d, const Options& o, const Report& r);
+// One DIR/<table id>.csv per table (header row, full precision). Returns the paths written.
+std::vector<std::string> write_csv(const Report& r, const std::string& dir);
+
+}  // namespace siglab::report

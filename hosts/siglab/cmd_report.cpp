@@ -1,0 +1,71 @@
+// siglab report: an HTML page (or CSV files) of an experiment database, opened read-only.
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+#include "db/experiment_db.hpp"
+#include "report/report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace siglab::cli {
+
+Command add_report_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "report", "Write a self-contained HTML report (curves, table 2, ablations, IQM, runs) or CSV tables");
+  struct Options {
+    std::string db, out, format = "html", experiment;
+    report::Options report;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--db", o->db, "Experiment database file")->required();
+  cmd->add_option("--experiment", o->experiment, "Only this experiment's runs (default: all)");
+  cmd->add_option("--out", o->out, "Output: the HTML file (default report.html), or the CSV folder (default report_csv)");
+  cmd->add_option("--format", o->format, "html or csv")->check(CLI::IsMember({"html", "csv"}))->capture_default_str();
+  cmd->add_option("--smooth", o->report.smooth, "Debiased EMA weight for the curves, 0 = none (TensorBoard's slider)")
+      ->check(CLI::Range(0.0, 0.999))
+      ->capture_default_str();
+  cmd->add_option("--bootstrap", o->report.resamples, "Stratified bootstrap replicates for the IQM intervals")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--bootstrap-seed", o->report.seed, "Seed of the bootstrap (the report is reproducible)")
+      ->capture_default_str();
+  return {cmd, [o] {
+            if (!std::filesystem::exists(o->db)) {
+              std::cerr << "siglab report: " << o->db << ": no such database file\n";
+              return kExitUsage;
+            }
+            if (!o->experiment.empty()) o->report.experiment = o->experiment;
+            const bool csv = o->format == "csv";
+            const std::string out = !o->out.empty() ? o->out : csv ? "report_csv" : "report.html";
+            try {
+              auto db = db::Database::open(o->db, db::OpenMode::ReadOnly);
+              const auto data = report::load(db, o->report.experiment);
+              if (o->report.experiment && data.runs.empty()) {
+                std::cerr << "siglab report: " << o->db << ": no runs in experiment '" << *o->report.experiment << "'\n";
+                return kExitUsage;
+              }
+              const auto rep = report::build_report(data, o->report);
+              if (csv) {
+                const auto files = report::write_csv(rep, out);
+                std::cout << "siglab report: " << files.size() << " CSV tables in " << out << "\n";
+                return kExitOk;
+              }
+              std::ofstream f(out, std::ios::binary);
+              f << report::render_html(data, o->report, rep);
+              if (!f) {
+                std::cerr << "siglab report: " << out << ": cannot write\n";
+                return kExitUsage;
+              }
+              std::cout << "siglab report: " << data.runs.size() << " runs -> " << out << "\n";
+              return kExitOk;
+            } catch (const std::exception& e) {
+              std::cerr << "siglab report: " << e.what() << "\n";
+              return kExitUsage;
+            }
+          }};
+}
+
+}  // namespace siglab::cli
