@@ -19,11 +19,9 @@ std::string escape(std::string_view text) {
 }
 
 std::string html_table(const Table& t) {
-  std::string h = "<table id=\"" + escape(t.id) + "\">\n";
-  if (!t.title.empty()) h += "<caption><b>" + escape(t.title) + "</b>";
-  if (!t.caption.empty()) h += (t.title.empty() ? "<caption>" : " ") + escape(t.caption);
-  if (!t.title.empty() || !t.caption.empty()) h += "</caption>\n";
-  h += "<thead><tr>";
+  std::string h = "<h3>" + escape(t.title) + "</h3>\n";
+  if (!t.caption.empty()) h += "<p class=\"cap\">" + escape(t.caption) + "</p>\n";
+  h += "<div class=\"tw\"><table id=\"" + escape(t.id) + "\">\n<thead><tr>";
   for (const auto& c : t.columns) h += "<th>" + escape(c) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (const auto& row : t.rows) {
@@ -37,7 +35,7 @@ std::string html_table(const Table& t) {
   }
   if (t.rows.empty())
     h += "<tr><td class=\"na\" colspan=\"" + std::to_string(t.columns.size()) + "\">no rows</td></tr>\n";
-  return h + "</tbody></table>\n";
+  return h + "</tbody></table></div>\n";
 }
 
 namespace {
@@ -47,7 +45,8 @@ constexpr const char* kStyle = R"(
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:24px auto;max-width:1240px;color:#222;font-size:14px}
 h1{font-size:22px;margin-bottom:4px}h2{font-size:18px;border-bottom:1px solid #ccc;padding-bottom:3px;margin-top:28px}
 h3{font-size:15px;margin:18px 0 6px}.note{color:#555}
-table{border-collapse:collapse;margin:8px 0 16px;font-size:13px}caption{text-align:left;padding:4px 0;color:#444}
+table{border-collapse:collapse;margin:4px 0 16px;font-size:13px}.cap{color:#555;margin:2px 0;font-size:13px}
+.tw{overflow-x:auto;max-width:100%}
 th,td{border:1px solid #ddd;padding:3px 7px;text-align:left;vertical-align:top}th{background:#f3f3f3}
 td.n{text-align:right;font-variant-numeric:tabular-nums}td.na{color:#999;text-align:center}
 .figs{display:flex;flex-wrap:wrap;gap:10px}.figs svg{border:1px solid #eee}

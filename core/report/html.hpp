@@ -14,7 +14,8 @@ namespace siglab::report {
 // element content and in attribute values alike.
 std::string escape(std::string_view text);
 
-// <table> with a caption, header row and one row per table row; numbers right-aligned.
+// The table's title (<h3>), its caption, and the <table> (scrolls sideways when wide): a header
+// row and one row per table row; numbers right-aligned, missing values N/A.
 std::string html_table(const Table& t);
 
 struct Section {

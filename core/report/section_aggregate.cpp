@@ -66,9 +66,10 @@ void add_score(const ReportData& d, const Options& o, const Score& score, Scores
           " stratified bootstrap replicates (runs resampled within each task), seed " + std::to_string(o.seed) + ".",
           {"group", "tasks", "runs", "IQM", "CI low", "CI high", "mean"}, {}};
   Plot profile{"profile-" + std::string(score.id), std::string("Performance profile: ") + score.title,
-               "tau", "fraction of runs with score >= tau", {{-0.02, 1.02}}, {}, {}, {}};
+               "tau", "fraction of runs with score >= tau", {{-0.02, 1.02}}, std::nullopt};
+  // A profile is a step function: fine steps keep the drawn line close to it.
   std::vector<double> taus;
-  for (int i = 0; i <= 20; ++i) taus.push_back(i / 20.0);
+  for (int i = 0; i <= 100; ++i) taus.push_back(i / 100.0);
   size_t color = 0;
   for (const auto& [g, by_env] : scores) {
     const Strata st = strata_of(by_env);

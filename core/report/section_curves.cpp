@@ -11,6 +11,9 @@ namespace {
 
 using Getter = double (*)(const EvalRound&);
 
+// Three plots side by side in the page's 1240 px.
+constexpr int kWidth = 405, kHeight = 300;
+
 std::vector<std::vector<Point>> eval_series(const ReportData& d, const std::vector<const RunRecord*>& runs,
                                             Getter get) {
   std::vector<std::vector<Point>> out;
@@ -58,9 +61,9 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
     const auto groups = runs_by_group(d, env, true);
     if (groups.empty()) continue;
     const std::string id = std::to_string(plot++);
-    Plot success{"success-" + id, env + ": evaluation success rate", "timestep", "success rate", {{-0.02, 1.02}}, {}, {}, {}};
-    Plot ret{"return-" + id, env + ": evaluation return", "timestep", "mean return", std::nullopt, {}, {}, {}};
-    Plot steps{"steps-" + id, env + ": real-environment interaction", "timestep", "env steps (kappa)", std::nullopt, {}, {}, {}};
+    Plot success{"success-" + id, env + ": evaluation success rate", "timestep", "success rate", {{-0.02, 1.02}}, 0.0};
+    Plot ret{"return-" + id, env + ": evaluation return", "timestep", "mean return", std::nullopt, 0.0};
+    Plot steps{"steps-" + id, env + ": real-environment interaction", "timestep", "env steps (kappa)", std::nullopt, 0.0};
     size_t color = 0;
     for (const auto& [key, runs] : groups) {
       const char* c = palette(color++);
@@ -80,7 +83,8 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
       append_curve_rows(csv, env, name, "mean_return", m);
       append_curve_rows(csv, env, name, "env_steps", k);
     }
-    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + success.svg() + ret.svg() + steps.svg() +
+    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + success.svg(kWidth, kHeight) + ret.svg(kWidth, kHeight) +
+                steps.svg(kWidth, kHeight) +
                 "</div>\n";
   }
   if (plot == 0) sec.body += "<p class=\"empty\">No finished run has evaluation episodes.</p>\n";

@@ -138,7 +138,7 @@ void add_interaction_section(const ReportData& d, const Options&, Report& r) {
     r.tables.push_back(std::move(t));
   }
   for (Table t : {reduction_long(d), switch_ablation(d), avm_ablation(d)}) {
-    sec.body += "<h3>" + escape(t.title) + "</h3>\n" + html_table(t);
+    sec.body += html_table(t);
     r.tables.push_back(std::move(t));
   }
   r.sections.push_back(std::move(sec));

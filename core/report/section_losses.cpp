@@ -37,8 +37,8 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r) {
       if (!has_losses(d, runs)) continue;
       const std::string id = std::to_string(plot++);
       const std::string name = label(d, key);
-      Plot loss{"lssg-" + id, env + " / " + name + ": L_ssg", "timestep", "loss", std::nullopt, {}, {}, {}};
-      Plot sigma{"sigma-" + id, env + " / " + name + ": sigma_t", "timestep", "std of L_ssg", std::nullopt, {}, {}, {}};
+      Plot loss{"lssg-" + id, env + " / " + name + ": L_ssg", "timestep", "loss", std::nullopt, 0.0};
+      Plot sigma{"sigma-" + id, env + " / " + name + ": sigma_t", "timestep", "std of L_ssg", std::nullopt, 0.0};
       const auto l = aggregate(scalar_series(d, runs, "L_ssg"), o.smooth);
       const auto mu = aggregate(scalar_series(d, runs, "mu_t"), 0.0);
       const auto sd = aggregate(scalar_series(d, runs, "sigma_t"), 0.0);

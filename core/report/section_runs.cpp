@@ -123,7 +123,7 @@ Table compute_split(const ReportData& d) {
 void add_runs_section(const ReportData& d, const Options&, Report& r) {
   Section sec{"runs", "Runs, configs and compute", {}};
   for (Table t : {run_list(d), config_differences(d), compute_split(d)}) {
-    sec.body += "<h3>" + escape(t.title) + "</h3>\n" + html_table(t);
+    sec.body += html_table(t);
     r.tables.push_back(std::move(t));
   }
   r.sections.push_back(std::move(sec));

@@ -168,6 +168,7 @@ std::string Plot::svg(int width, int height) const {
   for (const auto& m : vlines) f.x.add(m.at);
   for (const auto& m : hlines) f.y.add(m.at);
   const bool no_data = f.x.empty();
+  if (x_min && !no_data) f.x.lo = std::min(f.x.lo, *x_min);
   f.x.ensure_width();
   if (y_range) {
     f.y.lo = y_range->first, f.y.hi = y_range->second;

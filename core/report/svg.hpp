@@ -28,10 +28,11 @@ struct Marker {
 
 struct Plot {
   std::string id = "plot";  // unique within the page (names the clip path)
-  std::string title, xlabel, ylabel;
-  std::optional<std::pair<double, double>> y_range;  // fixed y axis (success rate: 0..1)
-  std::vector<Line> lines;
-  std::vector<Marker> vlines, hlines;
+  std::string title{}, xlabel{}, ylabel{};
+  std::optional<std::pair<double, double>> y_range{};  // fixed y axis (success rate: 0..1)
+  std::optional<double> x_min{};                       // start the x axis here (timesteps: 0)
+  std::vector<Line> lines{};
+  std::vector<Marker> vlines{}, hlines{};
 
   std::string svg(int width = 600, int height = 340) const;
 };

@@ -30,9 +30,7 @@ TEST_CASE("tick labels use k and M for large steps", "[report][svg]") {
 }
 
 TEST_CASE("a plot draws the band, a solid line turning dotted, markers and an escaped legend", "[report][svg]") {
-  Plot p;
-  p.id = "t";
-  p.title = "lift: a <b>&";
+  Plot p{.id = "t", .title = "lift: a <b>&"};
   p.lines.push_back({.label = "sac + sig", .color = "#123456", .x = {0, 1, 2, 3}, .y = {0, 0.5, 0.7, 0.9},
                      .lo = {0, 0.4, 0.6, 0.8}, .hi = {0, 0.6, 0.8, 1.0}, .dotted_from = 1.5});
   p.vlines.push_back({1.5, "#123456", "switch"});
