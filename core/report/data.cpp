@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include <limits>
+#include <string_view>
 #include <set>
+#include <tuple>
 
 namespace siglab::report {
 namespace {
@@ -168,6 +170,15 @@ void load_switch_ablation(const db::Database& db, ReportData& d) {
 }
 
 }  // namespace
+
+bool GroupKey::operator<(const GroupKey& o) const {
+  auto key = [](const GroupKey& g) {
+    const int rank = g.switch_mode == "never" ? 0 : g.switch_mode == "fixed" ? 1 : 2;
+    return std::make_tuple(std::string_view(g.experiment), std::string_view(g.algorithm), g.generator != "none",
+                           std::string_view(g.generator), rank, std::string_view(g.switch_mode), -g.avm);
+  };
+  return key(*this) < key(o);
+}
 
 std::string GroupKey::label(bool with_experiment) const {
   std::string s = algorithm;

@@ -5,7 +5,6 @@
 
 #include "db/experiment_db.hpp"
 
-#include <compare>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -18,7 +17,10 @@ namespace siglab::report {
 struct GroupKey {
   std::string experiment, algorithm, generator, switch_mode;
   int avm = -1;  // generator.config.avm: 1 on, 0 off, -1 not in the config
-  auto operator<=>(const GroupKey&) const = default;
+  // The order of legends and rows: per algorithm the baseline first (no generator, then never,
+  // fixed, adaptive switch), with AVM before without.
+  bool operator<(const GroupKey& o) const;
+  bool operator==(const GroupKey&) const = default;
   // "sac + sig (adaptive)", "sac + sig (adaptive, w/o AVM)", "random (fixed switch)".
   std::string label(bool with_experiment) const;
 };

@@ -12,7 +12,7 @@ namespace {
 using Getter = double (*)(const EvalRound&);
 
 // Three plots side by side in the page's 1240 px.
-constexpr int kWidth = 405, kHeight = 300;
+constexpr int kWidth = 398, kHeight = 300;
 
 std::vector<std::vector<Point>> eval_series(const ReportData& d, const std::vector<const RunRecord*>& runs,
                                             Getter get) {
