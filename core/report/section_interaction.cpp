@@ -25,21 +25,20 @@ Table table2(const ReportData& d, const std::string& experiment) {
           {"algorithm"}, {}};
   for (const auto& e : env_list) t.columns.push_back(e);
 
-  // (algorithm) -> env -> k0, and (algorithm, generator, switch_mode) -> env -> row.
+  // algorithm -> env -> k0, and treatment group (in legend order) -> env -> row.
   std::map<std::string, std::map<std::string, std::optional<double>>> k0;
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, const ReductionRow*>> treated;
+  std::map<GroupKey, std::map<std::string, const ReductionRow*>> treated;
   for (const auto& row : d.reduction) {
     if (row.experiment != experiment) continue;
     k0[row.algorithm][row.env] = row.k0;
-    treated[{row.algorithm, row.generator, row.switch_mode}][row.env] = &row;
+    treated[{experiment, row.algorithm, row.generator, row.switch_mode, -1}][row.env] = &row;
   }
   for (const auto& [algorithm, by_env] : k0) {
     std::vector<Cell> base{Cell::str(algorithm)};
     for (const auto& e : env_list) base.push_back(by_env.count(e) ? Cell::opt(by_env.at(e)) : Cell::missing());
     t.rows.push_back(std::move(base));
-    for (const auto& [key, rows] : treated) {
-      if (std::get<0>(key) != algorithm) continue;
-      const GroupKey g{experiment, algorithm, std::get<1>(key), std::get<2>(key), -1};
+    for (const auto& [g, rows] : treated) {
+      if (g.algorithm != algorithm) continue;
       std::vector<Cell> k1{Cell::str(g.label(false))}, delta{Cell::str("delta")};
       for (const auto& e : env_list) {
         const auto it = rows.find(e);

@@ -223,11 +223,13 @@ std::string Plot::svg(int width, int height) const {
          "\" stroke=\"" + escape(m.color) + "\" stroke-dasharray=\"8,4\"/>\n<text x=\"" + num(right - 4) + "\" y=\"" +
          num(y - 4) + "\" text-anchor=\"end\" fill=\"" + escape(m.color) + "\">" + escape(m.label) + "</text>\n";
   }
-  for (const auto& m : vlines) {
+  for (size_t i = 0; i < vlines.size(); ++i) {
+    const Marker& m = vlines[i];
     const double x = f.px(m.at);
+    const double label_y = f.top + 10 + 11 * static_cast<double>(i % 4);  // staggered: switches often coincide
     s += "<line x1=\"" + num(x) + "\" y1=\"" + num(f.top) + "\" x2=\"" + num(x) + "\" y2=\"" + num(bottom) +
          "\" stroke=\"" + escape(m.color) + "\" stroke-dasharray=\"4,3\"/>\n<text x=\"" + num(x + 3) + "\" y=\"" +
-         num(f.top + 10) + "\" fill=\"" + escape(m.color) + "\">" + escape(m.label) + "</text>\n";
+         num(label_y) + "\" fill=\"" + escape(m.color) + "\">" + escape(m.label) + "</text>\n";
   }
   s += "</g>\n";
 

@@ -81,10 +81,10 @@ TEST_CASE("report: the reduction-ratio table equals v_reduction_ratio, with the 
   // The paper's layout: k0, then k1 and delta per treatment, a column per task.
   CHECK(test::table_rows(b.html, "table2") ==
         Rows{{"sac", "N/A", "500"},
-             {"sac + sig (adaptive)", "200", "300"},
-             {"delta", "N/A", "40.00%"},
              {"sac + sig (fixed)", "N/A", "400"},
-             {"delta", "N/A", "20.00%"}});
+             {"delta", "N/A", "20.00%"},
+             {"sac + sig (adaptive)", "200", "300"},
+             {"delta", "N/A", "40.00%"}});
 }
 
 TEST_CASE("report: the switch ablation equals v_switch_ablation; the AVM ablation splits by the flag", "[report]") {
