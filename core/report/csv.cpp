@@ -1,6 +1,7 @@
 // --format csv: one file per table, RFC 4180 quoting, full-precision numbers.
 #include "report/report.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -18,13 +19,21 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
+// Table ids carry experiment names; a file name must not (a '/' would point elsewhere).
+std::string file_stem(const std::string& id) {
+  std::string s = id;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
+  return s.empty() || s[0] == '.' ? "_" + s : s;
+}
+
 }  // namespace
 
 std::vector<std::string> write_csv(const Report& r, const std::string& dir) {
   std::filesystem::create_directories(dir);
   std::vector<std::string> written;
   for (const auto& t : r.tables) {
-    const std::string path = (std::filesystem::path(dir) / (t.id + ".csv")).string();
+    const std::string path = (std::filesystem::path(dir) / (file_stem(t.id) + ".csv")).string();
     std::ofstream out(path, std::ios::binary);
     for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << quoted(t.columns[c]);
     out << "\n";

@@ -28,7 +28,8 @@ struct Report {
 
 Report build_report(const ReportData& d, const Options& o);
 std::string render_html(const ReportData& d, const Options& o, const Report& r);
-// One DIR/<table id>.csv per table (header row, full precision). Returns the paths written.
+// One DIR/<table id>.csv per table (header row, full precision; characters other than letters,
+// digits, '_', '-', '.' in the id become '_'). Returns the paths written.
 std::vector<std::string> write_csv(const Report& r, const std::string& dir);
 
 }  // namespace siglab::report

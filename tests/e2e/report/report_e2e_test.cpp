@@ -107,7 +107,8 @@ TEST_CASE("siglab report: one self-contained HTML page of real runs, rendered by
     return;
   }
   const std::string png = dir.file("report.png");
-  const Result shot = run({chromium, "--headless", "--disable-gpu", "--no-sandbox", "--hide-scrollbars",
+  // timeout(1): a browser that hangs fails this test instead of stalling the suite.
+  const Result shot = run({"timeout", "120", chromium, "--headless", "--disable-gpu", "--no-sandbox", "--hide-scrollbars",
                            "--user-data-dir=" + dir.file("chromium-profile"), "--screenshot=" + png,
                            "--window-size=1280,2000", "file://" + html_path});
   INFO(shot.out);
