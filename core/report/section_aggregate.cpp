@@ -43,7 +43,11 @@ void normalise_per_env(Scores& s) {
   for (const auto& [g, by_env] : s)
     for (const auto& [env, v] : by_env) {
       auto [it, fresh] = range.try_emplace(env, v.front(), v.front());
-      for (double x : v) it->second.first = std::min(it->second.first, x), it->second.second = std::max(it->second.second, x);
+      auto& [lo, hi] = it->second;
+      for (double x : v) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
     }
   for (auto& [g, by_env] : s)
     for (auto& [env, v] : by_env) {

@@ -63,7 +63,8 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
     const std::string id = std::to_string(plot++);
     Plot success{"success-" + id, env + ": evaluation success rate", "timestep", "success rate", {{-0.02, 1.02}}, 0.0};
     Plot ret{"return-" + id, env + ": evaluation return", "timestep", "mean return", std::nullopt, 0.0};
-    Plot steps{"steps-" + id, env + ": real-environment interaction", "timestep", "env steps (kappa)", std::nullopt, 0.0};
+    Plot steps{"steps-" + id, env + ": real-environment interaction", "timestep", "env steps (kappa)",
+               std::nullopt, 0.0};
     size_t color = 0;
     for (const auto& [key, runs] : groups) {
       const char* c = palette(color++);
@@ -83,7 +84,8 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
       append_curve_rows(csv, env, name, "mean_return", m);
       append_curve_rows(csv, env, name, "env_steps", k);
     }
-    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + success.svg(kWidth, kHeight) + ret.svg(kWidth, kHeight) +
+    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + success.svg(kWidth, kHeight) +
+                ret.svg(kWidth, kHeight) +
                 steps.svg(kWidth, kHeight) +
                 "</div>\n";
   }

@@ -112,7 +112,11 @@ Table avm_ablation(const ReportData& d) {
     double kappa = 0, steps = 0;
     int n_success = 0;
     for (const auto* r : runs)
-      if (r->reached) kappa += static_cast<double>(r->env_steps), steps += static_cast<double>(*r->steps_to_threshold), ++n_success;
+      if (r->reached) {
+        kappa += static_cast<double>(r->env_steps);
+        steps += static_cast<double>(*r->steps_to_threshold);
+        ++n_success;
+      }
     const auto sw = mean_switch_timestep(runs);
     t.rows.push_back({Cell::str(g.experiment), Cell::str(g.algorithm), Cell::str(env), Cell::str(g.generator),
                       Cell::str(g.switch_mode), Cell::str(g.avm == 1 ? "with" : g.avm == 0 ? "without" : "not set"),

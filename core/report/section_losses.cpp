@@ -45,10 +45,13 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r) {
       loss.lines.push_back({.label = "L_ssg (n=" + std::to_string(runs.size()) + ")", .color = palette(0),
                             .x = l.t, .y = l.mean, .lo = l.lo, .hi = l.hi});
       if (!mu.t.empty())
-        loss.lines.push_back({.label = "mu_t (running mean)", .color = palette(4), .x = mu.t, .y = mu.mean, .dashed = true});
+        loss.lines.push_back(
+            {.label = "mu_t (running mean)", .color = palette(4), .x = mu.t, .y = mu.mean, .dashed = true});
       sigma.lines.push_back({.label = "sigma_t", .color = palette(2), .x = sd.t, .y = sd.mean, .lo = sd.lo, .hi = sd.hi});
-      if (const auto eps = generator_option(runs, "eps")) loss.hlines.push_back({*eps, "#c00", "eps = " + fixed(*eps, 3)});
-      if (const auto tau = generator_option(runs, "tau")) sigma.hlines.push_back({*tau, "#c00", "tau = " + fixed(*tau, 3)});
+      if (const auto eps = generator_option(runs, "eps"))
+        loss.hlines.push_back({*eps, "#c00", "eps = " + fixed(*eps, 3)});
+      if (const auto tau = generator_option(runs, "tau"))
+        sigma.hlines.push_back({*tau, "#c00", "tau = " + fixed(*tau, 3)});
       if (const auto sw = mean_switch_timestep(runs))
         for (Plot* p : {&loss, &sigma}) p->vlines.push_back({*sw, "#555", "switch"});
       append_curve_rows(csv, env, name, "L_ssg", l);

@@ -22,7 +22,8 @@ Command add_report_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   cmd->add_option("--db", o->db, "Experiment database file")->required();
   cmd->add_option("--experiment", o->experiment, "Only this experiment's runs (default: all)");
-  cmd->add_option("--out", o->out, "Output: the HTML file (default report.html), or the CSV folder (default report_csv)");
+  cmd->add_option("--out", o->out,
+                  "Output: the HTML file (default report.html), or the CSV folder (default report_csv)");
   cmd->add_option("--format", o->format, "html or csv")->check(CLI::IsMember({"html", "csv"}))->capture_default_str();
   cmd->add_option("--smooth", o->report.smooth, "Debiased EMA weight for the curves, 0 = none (TensorBoard's slider)")
       ->check(CLI::Range(0.0, 0.999))
@@ -44,7 +45,8 @@ Command add_report_command(CLI::App& app) {
               auto db = db::Database::open(o->db, db::OpenMode::ReadOnly);
               const auto data = report::load(db, o->report.experiment);
               if (o->report.experiment && data.runs.empty()) {
-                std::cerr << "siglab report: " << o->db << ": no runs in experiment '" << *o->report.experiment << "'\n";
+                std::cerr << "siglab report: " << o->db << ": no runs in experiment '" << *o->report.experiment
+                          << "'\n";
                 return kExitUsage;
               }
               const auto rep = report::build_report(data, o->report);

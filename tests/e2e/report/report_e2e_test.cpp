@@ -120,7 +120,10 @@ TEST_CASE("siglab report: one self-contained HTML page of real runs, rendered by
 
 TEST_CASE("siglab report refuses a missing database and an unknown experiment", "[e2e]") {
   TempDir dir("report-bad");
-  Result r = run_siglab({"report", "--db", dir.file("missing.db"), "--out", dir.file("x.html")});
+  Result r = run_siglab({"report", "--help"});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("--smooth"));
+  r = run_siglab({"report", "--db", dir.file("missing.db"), "--out", dir.file("x.html")});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.out, Catch::Contains("missing.db: no such database file"));
   const std::string db = dir.file("one.db");
