@@ -33,6 +33,11 @@ Line to_line(const std::string& label, const char* color, const SeriesStats& s, 
 
 }  // namespace
 
+std::string smoothing_text(const Options& o) {
+  if (o.smooth <= 0) return "none";
+  return "debiased exponential moving average, weight " + fixed(o.smooth, 3) + ", applied to each run before averaging";
+}
+
 Table curve_table(std::string id, std::string title) {
   return {std::move(id), std::move(title), "long format; mean and standard error over runs at each timestep",
           {"env", "group", "metric", "timestep", "n", "mean", "stderr"}, {}};
@@ -49,10 +54,7 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
   Section sec{"curves", "Evaluation curves", {}};
   Table csv = curve_table("curves", "Evaluation curves");
   sec.body += "<p>Mean &plusmn; standard error over seeds (shaded) at each evaluation timestep, finished runs "
-              "only (the rule of <code>v_curve</code>). Smoothing: " +
-              (o.smooth > 0 ? "debiased exponential moving average, weight " + fixed(o.smooth, 3) +
-                                  ", applied to each run before averaging"
-                            : std::string("none")) +
+              "only (the rule of <code>v_curve</code>). Smoothing: " + smoothing_text(o) +
               ". A dashed vertical line marks a group's switch (mean first <code>switch</code> event); after it "
               "the curve is dotted, because the agent then steps the real environment only a fraction "
               "f_less of the timesteps. The third plot shows those real-interaction steps (kappa).</p>\n";

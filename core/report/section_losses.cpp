@@ -47,7 +47,8 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r) {
       if (!mu.t.empty())
         loss.lines.push_back(
             {.label = "mu_t (running mean)", .color = palette(4), .x = mu.t, .y = mu.mean, .dashed = true});
-      sigma.lines.push_back({.label = "sigma_t", .color = palette(2), .x = sd.t, .y = sd.mean, .lo = sd.lo, .hi = sd.hi});
+      sigma.lines.push_back(
+          {.label = "sigma_t", .color = palette(2), .x = sd.t, .y = sd.mean, .lo = sd.lo, .hi = sd.hi});
       if (const auto eps = generator_option(runs, "eps"))
         loss.hlines.push_back({*eps, "#c00", "eps = " + fixed(*eps, 3)});
       if (const auto tau = generator_option(runs, "tau"))
@@ -65,8 +66,9 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r) {
     sec.body = "<p class=\"empty\">No run in this report logged L_ssg or sigma_t (the SIG generator logs them).</p>\n";
   } else {
     sec.body = "<p>Mean &plusmn; standard error over the group's runs (all statuses) of the log-period means. "
-               "The red lines are the switch thresholds from the runs' generator config "
-               "(<code>generator.config.eps</code>, <code>.tau</code>), drawn when present.</p>\n" + sec.body;
+               "Smoothing of L_ssg: " + smoothing_text(o) + "; mu_t and sigma_t are shown as logged. The red lines "
+               "are the switch thresholds from the runs' generator config (<code>generator.config.eps</code>, "
+               "<code>.tau</code>), drawn when present.</p>\n" + sec.body;
   }
   r.tables.push_back(std::move(csv));
   r.sections.push_back(std::move(sec));

@@ -13,6 +13,9 @@ void add_interaction_section(const ReportData& d, const Options& o, Report& r); 
 void add_aggregate_section(const ReportData& d, const Options& o, Report& r);    // 4. IQM, profiles
 void add_runs_section(const ReportData& d, const Options& o, Report& r);         // 5. runs, configs, time
 
+// How --smooth was applied, for the captions ("none" or the weight and rule).
+std::string smoothing_text(const Options& o);
+
 // A long-format curve table: env, group, metric, timestep, n, mean, stderr.
 Table curve_table(std::string id, std::string title);
 void append_curve_rows(Table& t, const std::string& env, const std::string& group, const std::string& metric,
