@@ -20,7 +20,7 @@ struct Score {
 constexpr Score kSuccess{"success", "final success rate", "success rate of the run's last evaluation round"};
 constexpr Score kReturn{"return", "final return (normalised)",
                         "mean return of the last evaluation round, min-max normalised per task over the runs "
-                        "in this report (0 = worst, 1 = best run)"};
+                        "in this report (0 = worst, 1 = best run; 0.5 on a task where all runs tie)"};
 
 // Per group, per env (the strata): the final eval value of each finished run.
 using Scores = std::map<GroupKey, std::map<std::string, std::vector<double>>>;
