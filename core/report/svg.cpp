@@ -44,7 +44,11 @@ struct Frame {
 
 std::string polyline(const std::vector<std::pair<double, double>>& pts, const std::string& color,
                      const char* dash) {
-  if (pts.size() < 2) return {};  // a lone point draws nothing
+  if (pts.empty()) return {};
+  // A lone point (one eval round, or one between NaNs) would draw nothing as a polyline.
+  if (pts.size() == 1)
+    return "<circle cx=\"" + num(pts[0].first) + "\" cy=\"" + num(pts[0].second) + "\" r=\"2.5\" fill=\"" +
+           escape(color) + "\"/>\n";
   std::string s = "<polyline fill=\"none\" stroke=\"" + escape(color) + "\" stroke-width=\"1.8\"";
   if (dash) s += std::string(" stroke-dasharray=\"") + dash + "\"";
   s += " points=\"";

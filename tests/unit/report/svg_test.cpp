@@ -47,10 +47,11 @@ TEST_CASE("a plot draws the band, a solid line turning dotted, markers and an es
   CHECK(s == p.svg());  // byte-stable
 }
 
-TEST_CASE("a NaN breaks a line; an empty plot says so", "[report][svg]") {
+TEST_CASE("a NaN breaks a line, a lone point is a dot, an empty plot says so", "[report][svg]") {
   Plot p;
   p.lines.push_back({.label = "x", .color = "#000", .x = {0, 1, 2, 3}, .y = {1, std::nan(""), 2, 3}});
-  CHECK(count(p.svg(), "<polyline") == 1);  // the lone first point draws nothing; then 2, 3
+  CHECK(count(p.svg(), "<polyline") == 1);  // the points 2, 3
+  CHECK(count(p.svg(), "<circle") == 1);    // the lone first point
   Plot empty;
   CHECK(empty.svg().find("no data") != std::string::npos);
 }
