@@ -34,15 +34,17 @@ std::optional<int64_t> opt_int(const Stmt& s, int i) {
 }
 double real_or_nan(const Stmt& s, int i) { return s.column_is_null(i) ? kNaN : s.column_double(i); }
 
-// generator.config.avm as 1/0, -1 when the config does not say (no generator, or no such option).
+// The AVM flag (kAvmOptions) as 1/0, -1 when the config does not say (no generator, or no such option).
 int avm_flag(const std::string& config_json) {
   const auto j = nlohmann::json::parse(config_json, nullptr, false);
   if (j.is_discarded()) return -1;
-  const auto ptr = nlohmann::json::json_pointer("/generator/config/avm");
-  if (!j.contains(ptr)) return -1;
-  const auto& v = j.at(ptr);
-  if (v.is_boolean()) return v.get<bool>() ? 1 : 0;
-  if (v.is_number()) return v.get<double>() != 0.0 ? 1 : 0;
+  for (const auto& option : kAvmOptions) {
+    const auto ptr = nlohmann::json::json_pointer(option);
+    if (!j.contains(ptr)) continue;
+    const auto& v = j.at(ptr);
+    if (v.is_boolean()) return v.get<bool>() ? 1 : 0;
+    if (v.is_number()) return v.get<double>() != 0.0 ? 1 : 0;
+  }
   return -1;
 }
 
@@ -117,11 +119,21 @@ void load_evals(const db::Database& db, ReportData& d) {
 
 void load_scalars(const db::Database& db, ReportData& d) {
   std::string keys;
-  for (const auto& k : kLossKeys) keys += (keys.empty() ? "'" : ", '") + k + "'";
+  for (const auto& k : kLossKeys)
+    for (const auto& stored : k.stored) keys += (keys.empty() ? "'" : ", '") + stored + "'";
   auto s = prepare(db, std::string("SELECT t.run_id, t.key, t.timestep, t.value FROM scalars t ") + kRunFilter +
                            " AND t.key IN (" + keys + ") ORDER BY t.run_id, t.key, t.timestep",
                    d.experiment);
-  while (s.step()) d.scalars[s.column_int64(0)][s.column_text(1)].push_back({s.column_int64(2), real_or_nan(s, 3)});
+  std::map<int64_t, std::map<std::string, std::vector<Point>>> by_stored_key;
+  while (s.step()) by_stored_key[s.column_int64(0)][s.column_text(1)].push_back({s.column_int64(2), real_or_nan(s, 3)});
+  // One series per name and run: a run that logged both spellings is read from the preferred one.
+  for (auto& [run, series] : by_stored_key)
+    for (const auto& k : kLossKeys)
+      for (const auto& stored : k.stored)
+        if (auto it = series.find(stored); it != series.end()) {
+          d.scalars[run][k.name] = std::move(it->second);
+          break;
+        }
 }
 
 void load_timings(const db::Database& db, ReportData& d) {

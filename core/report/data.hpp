@@ -16,7 +16,7 @@ namespace siglab::report {
 // An algorithm group: the runs that differ only by seed (and task).
 struct GroupKey {
   std::string experiment, algorithm, generator, switch_mode;
-  int avm = -1;  // generator.config.avm: 1 on, 0 off, -1 not in the config
+  int avm = -1;  // the AVM flag (kAvmOptions): 1 on, 0 off, -1 not in the config
   // The order of legends and rows: per algorithm the baseline first (no generator, then never,
   // fixed, adaptive switch), with AVM before without.
   bool operator<(const GroupKey& o) const;
@@ -77,14 +77,23 @@ struct ReportData {
   std::vector<std::string> experiments;               // names present after filtering
   std::vector<RunRecord> runs;                        // by run_id
   std::map<int64_t, std::vector<EvalRound>> evals;    // run_id -> rounds by timestep
-  std::map<int64_t, std::map<std::string, std::vector<Point>>> scalars;  // run_id -> key -> points
+  std::map<int64_t, std::map<std::string, std::vector<Point>>> scalars;  // run_id -> LossKey name -> points
   std::map<int64_t, std::map<std::string, double>> timings;  // run_id -> phase -> total seconds
   std::vector<ReductionRow> reduction;
   std::vector<SwitchAblationRow> switch_ablation;
 };
 
-// The scalar keys the report plots (what SIG logs for its switch rule, spec/sig.md).
-inline const std::vector<std::string> kLossKeys = {"L_ssg", "mu_t", "sigma_t"};
+// The scalars the report plots (SIG's switch inputs, spec/sig.md), by the spec's name, and the keys
+// they may be stored under: the spec's names, or the SIG plugin's ABI-safe keys (plugins/generators/
+// sig/README.md). A run's points are read from the first of these keys it logged.
+struct LossKey {
+  std::string name;                 // L_ssg, mu_t, sigma_t
+  std::vector<std::string> stored;  // scalars.key values, in order of preference
+};
+inline const std::vector<LossKey> kLossKeys = {
+    {"L_ssg", {"L_ssg", "sig/l_ssg"}}, {"mu_t", {"mu_t", "sig/mu"}}, {"sigma_t", {"sigma_t", "sig/sigma"}}};
+// The AVM flag in config_json: the name, then the SIG plugin's option.
+inline const std::vector<std::string> kAvmOptions = {"/generator/config/avm", "/generator/config/use_avm"};
 
 // Reads everything the report needs in one read transaction (a consistent snapshot while runs
 // are still writing). Throws db::DbError naming the file.

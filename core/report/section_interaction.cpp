@@ -94,7 +94,8 @@ Table switch_ablation(const ReportData& d) {
 // rules of v_reduction_ratio (finished runs; kappa over those that reached the threshold).
 Table avm_ablation(const ReportData& d) {
   Table t{"avm_ablation", "With vs without AVM",
-          "finished generator runs grouped by generator.config.avm (not set = the generator's default); "
+          "finished generator runs grouped by generator.config.avm (or .use_avm, the SIG plugin's name; not set = "
+          "the generator's default); "
           "kappa = mean final env_steps of the runs that reached the threshold.",
           {"experiment", "algorithm", "env", "generator", "switch_mode", "AVM", "n", "n_success", "kappa",
            "env steps to threshold", "switch timestep"},

@@ -218,6 +218,26 @@ TEST_CASE("report: SIG's losses with the eps and tau lines from the config", "[r
   CHECK(b.html.find("mu_t (running mean)") != std::string::npos);
 }
 
+TEST_CASE("report: the SIG plugin's key names (sig/l_ssg, sig/mu, sig/sigma, use_avm) read as the spec's",
+          "[report]") {
+  test::TempDir dir("report");
+  const std::string path = dir.file("plugin.db");
+  {
+    auto db = db::Database::open(path);
+    test::write_run(db, {.generator = "sig", .switch_mode = "adaptive", .avm = 0, .success = {0, 1},
+                         .switch_at = 150, .losses = true, .plugin_names = true});
+  }
+  const auto b = build(path);
+  const auto& series = b.data.scalars.at(b.data.runs.at(0).run_id);
+  REQUIRE(series.count("L_ssg"));
+  CHECK(series.at("L_ssg").size() == 2);
+  CHECK(series.at("L_ssg")[1].value == Catch::Detail::Approx(0.85));
+  CHECK(series.count("mu_t"));
+  CHECK(series.count("sigma_t"));
+  CHECK(b.html.find("lift / sac + sig (adaptive, w/o AVM): L_ssg") != std::string::npos);
+  CHECK(test::table_rows(b.html, "avm_ablation").at(0).at(5) == "without");
+}
+
 TEST_CASE("report: an experiment filter, several experiments, and databases with little in them", "[report]") {
   test::TempDir dir("report");
   const auto path = grid_db(dir);

@@ -21,6 +21,7 @@ struct SyntheticRun {
   db::RunStatus status = db::RunStatus::Finished;
   std::string failure_reason{};
   bool losses = false;               // log L_ssg, mu_t, sigma_t every 100 timesteps
+  bool plugin_names = false;         // the SIG plugin's spelling: sig/l_ssg, sig/mu, sig/sigma, use_avm
 };
 
 // Episode returns of round i are -100 + 10 i + seed + {-3, -1, 1, 3}: mean -100 + 10 i + seed.
@@ -34,7 +35,8 @@ inline int64_t write_run(db::Database& db, const SyntheticRun& s) {
   info.seed = static_cast<uint64_t>(s.seed);
   const std::string generator =
       s.generator == "none" ? "null"
-                            : R"({"name":")" + s.generator + R"(","config":{"eps":0.7,"tau":0.1,"avm":)" +
+                            : R"({"name":")" + s.generator + R"(","config":{"eps":0.7,"tau":0.1,")" +
+                                  (s.plugin_names ? "use_avm" : "avm") + "\":" +
                                   (s.avm == 0 ? "false" : "true") + "}}";
   info.config_json = R"({"experiment":")" + s.experiment + R"(","seed":)" + std::to_string(s.seed) +
                      R"(,"env":{"name":")" + s.env + R"("},"algorithm":{"name":")" + s.algorithm +
@@ -53,9 +55,9 @@ inline int64_t write_run(db::Database& db, const SyntheticRun& s) {
       w.event(*s.switch_at, *s.switch_at, "switch", R"({"mode":"test"})");
     if (s.losses) {
       const double l = 1.0 - 0.15 * static_cast<double>(i) + 0.1 * static_cast<double>(s.seed - 1);
-      w.scalar(t, steps, "L_ssg", l);
-      w.scalar(t, steps, "mu_t", l + 0.05);
-      w.scalar(t, steps, "sigma_t", 0.3 / static_cast<double>(i + 1));
+      w.scalar(t, steps, s.plugin_names ? "sig/l_ssg" : "L_ssg", l);
+      w.scalar(t, steps, s.plugin_names ? "sig/mu" : "mu_t", l + 0.05);
+      w.scalar(t, steps, s.plugin_names ? "sig/sigma" : "sigma_t", 0.3 / static_cast<double>(i + 1));
     }
     w.flush(steps);
   }
