@@ -175,7 +175,14 @@ TEST_CASE("report: IQM, its bootstrap interval and the profile match a direct co
                                            "0.750"});
   CHECK(ci.lo <= ci.point);
   CHECK(ci.hi >= ci.point);
-  CHECK(build(path, o).html == b.html);  // the same seed, the same page
+  // The same seed, the same aggregates (the run list is left out: a stale run's heartbeat age grows).
+  auto aggregate_html = [](const Built& x) {
+    for (const auto& s : x.report.sections)
+      if (s.id == "aggregate") return s.body;
+    return std::string();
+  };
+  CHECK(!aggregate_html(b).empty());
+  CHECK(aggregate_html(build(path, o)) == aggregate_html(b));
   CHECK(b.html.find("seed 99") != std::string::npos);
   CHECK(b.html.find("Performance profile: final success rate") != std::string::npos);
 }
