@@ -13,6 +13,7 @@ packages=(
   catch2                                 # tests (v2)
   nlohmann-json3-dev                     # configs
   munge slurmctld slurmd slurm-client    # the Slurm job-array test (a one-node cluster on localhost)
+  chromium                               # renders siglab report's HTML in the e2e test (headless)
 )
 
 missing=()

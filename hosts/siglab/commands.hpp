@@ -31,5 +31,6 @@ int merge_into(const std::string& out, const std::vector<std::string>& inputs, b
 std::string self_executable();
 // "--plugin-dir ABS" for each directory: what every worker or array task is given, wherever it starts.
 std::vector<std::string> plugin_dir_args(const std::vector<std::string>& dirs);
+Command add_report_command(CLI::App& app);
 
 }  // namespace siglab::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   auto render = siglab::cli::add_render_command(app);
   auto sweep = siglab::cli::add_sweep_command(app);
   auto merge = siglab::cli::add_merge_command(app);
+  auto report = siglab::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);
@@ -33,5 +34,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand(render.command)) return render.run();
   if (app.got_subcommand(sweep.command)) return sweep.run();
   if (app.got_subcommand(merge.command)) return merge.run();
+  if (app.got_subcommand(report.command)) return report.run();
   return siglab::cli::kExitUsage;
 }
