@@ -191,5 +191,8 @@ TEST_CASE("a stopped or killed sweep interrupts its workers, and they record it"
   };
   for (int i = 0; i < 200 && interrupted() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   CHECK(interrupted() == 2);
-  CHECK(find_process_with_arg(dir.file("cells/manifest.jsonl")) == -1);  // no worker left behind
+  // No worker left behind: a worker that has recorded its run may still be exiting, so wait a while.
+  for (int i = 0; i < 200 && find_process_with_arg(dir.file("cells/manifest.jsonl")) != -1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(find_process_with_arg(dir.file("cells/manifest.jsonl")) == -1);
 }
