@@ -1,1 +1,18 @@
-# See DESIGN; nn core lands here (siglab_nn).
+# siglab_nn: the float32 network toolkit plugins link (Eigen MLP, Adam, tanh-Gaussian head).
+add_library(siglab_nn STATIC
+  adam.cpp
+  dense.cpp
+  init.cpp
+  mlp.cpp
+  param_ops.cpp
+  tanh_gaussian.cpp)
+add_library(siglab::nn ALIAS siglab_nn)
+# Headers are included as "nn/xxx.hpp" (and the header-only "rl/targets.hpp").
+target_include_directories(siglab_nn PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(siglab_nn PUBLIC Eigen3::Eigen siglab::sdk)
+# GCC 12's AVX-512 intrinsics headers initialise "undefined" vectors as `__m512 __Y = __Y;`, which
+# -Wmaybe-uninitialized reports in every Eigen kernel inlined into our code (GCC bug 105593, fixed
+# in GCC 13). PUBLIC: every target that instantiates Eigen expressions from these headers gets it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(siglab_nn PUBLIC -Wno-maybe-uninitialized)
+endif()

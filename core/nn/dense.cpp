@@ -1,0 +1,37 @@
+#include "nn/dense.hpp"
+
+namespace siglab::nn {
+
+namespace {
+std::size_t round16(std::size_t n) { return (n + 15) / 16 * 16; }
+}  // namespace
+
+Dense::Dense(int in_features, int out_features, Activation a, std::size_t offset)
+    : in(in_features), out(out_features), ld(padded_ld(out_features)), act(a) {
+  w_off = offset;
+  b_off = offset + round16(static_cast<std::size_t>(ld) * static_cast<std::size_t>(in));
+}
+
+std::size_t Dense::size() const {
+  return round16(static_cast<std::size_t>(ld) * static_cast<std::size_t>(in)) +
+         round16(static_cast<std::size_t>(out));
+}
+
+void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
+  y.noalias() = weight(params) * x;
+  add_bias_activate(y, bias(params), act);
+}
+
+void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
+                     MatMap* dx) const {
+  if (mode == GradMode::overwrite) {
+    weight(grads).noalias() = g * x.transpose();
+    bias(grads) = g.rowwise().sum();
+  } else if (mode == GradMode::accumulate) {
+    weight(grads).noalias() += g * x.transpose();
+    bias(grads) += g.rowwise().sum();
+  }
+  if (dx) dx->noalias() = weight(params).transpose() * g;
+}
+
+}  // namespace siglab::nn

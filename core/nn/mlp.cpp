@@ -1,0 +1,93 @@
+#include "nn/mlp.hpp"
+
+#include "nn/init.hpp"
+
+#include <stdexcept>
+
+namespace siglab::nn {
+
+Mlp::Mlp(const MlpSpec& spec) : spec_(spec) {
+  if (spec.in <= 0 || spec.out <= 0) throw std::invalid_argument("Mlp: input and output sizes must be > 0");
+  std::size_t offset = 0;
+  int in = spec.in;
+  for (std::size_t l = 0; l <= spec.hidden.size(); ++l) {
+    const bool last = l == spec.hidden.size();
+    const int out = last ? spec.out : spec.hidden[l];
+    if (out <= 0) throw std::invalid_argument("Mlp: hidden widths must be > 0");
+    layers_.emplace_back(in, out, last ? spec.out_act : spec.hidden_act, offset);
+    offset += layers_.back().size();
+    in = out;
+  }
+  params_.assign(offset, 0.0f);
+  grads_.assign(offset, 0.0f);
+}
+
+void Mlp::init(Init kind, sdk::Rng& rng) {
+  std::fill(params_.begin(), params_.end(), 0.0f);
+  for (const Dense& layer : layers_) {
+    if (kind == Init::pytorch_default) init_pytorch_default(layer, params_.data(), rng);
+    else init_xavier_uniform(layer, params_.data(), rng);
+  }
+}
+
+void Mlp::zero_grad() { std::fill(grads_.begin(), grads_.end(), 0.0f); }
+
+std::size_t Mlp::parameter_count() const {
+  std::size_t n = 0;
+  for (const Dense& l : layers_) n += static_cast<std::size_t>(l.out) * (l.in + 1);
+  return n;
+}
+
+std::size_t Mlp::macs_per_sample() const {
+  std::size_t n = 0;
+  for (const Dense& l : layers_) n += static_cast<std::size_t>(l.out) * l.in;
+  return n;
+}
+
+void Mlp::prepare(MlpWorkspace& ws, int n) const {
+  ws.out.resize(layers_.size());
+  ws.grad.resize(layers_.size());
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    ws.out[l].resize(layers_[l].out, n);
+    ws.grad[l].resize(layers_[l].out, n);
+  }
+  ws.n = n;
+}
+
+ConstMatMap Mlp::forward(MlpWorkspace& ws, ConstMatMap x) const {
+  if (x.rows() != spec_.in) throw std::invalid_argument("Mlp::forward: input has the wrong number of rows");
+  const int n = static_cast<int>(x.cols());
+  prepare(ws, n);
+  ws.x = x.data();
+  ws.x_ld = static_cast<int>(x.outerStride());
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const Tensor* prev = l == 0 ? nullptr : &ws.out[l - 1];
+    const ConstMatMap input = prev ? prev->map() : x;
+    layers_[l].forward(params_.data(), input, ws.out[l].map());
+  }
+  return static_cast<const Tensor&>(ws.out.back()).map();
+}
+
+void Mlp::backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx) {
+  const std::size_t last = layers_.size() - 1;
+  if (dy.rows() != spec_.out || dy.cols() != ws.n)
+    throw std::invalid_argument("Mlp::backward: dy does not match the last forward");
+  if (dx && (dx->rows() != spec_.in || dx->cols() != ws.n))
+    throw std::invalid_argument("Mlp::backward: dx has the wrong shape");
+  const ConstMatMap x = map_of(ws.x, spec_.in, ws.n, ws.x_ld);
+  ws.grad[last].map() = dy;
+  times_derivative(ws.grad[last].map(), static_cast<const Tensor&>(ws.out[last]).map(), layers_[last].act);
+  for (std::size_t l = last + 1; l-- > 0;) {
+    const ConstMatMap input = l == 0 ? x : static_cast<const Tensor&>(ws.out[l - 1]).map();
+    const ConstMatMap g = static_cast<const Tensor&>(ws.grad[l]).map();
+    if (l > 0) {
+      MatMap prev_grad = ws.grad[l - 1].map();
+      layers_[l].backward(params_.data(), input, g, grads_.data(), mode, &prev_grad);
+      times_derivative(prev_grad, static_cast<const Tensor&>(ws.out[l - 1]).map(), layers_[l - 1].act);
+    } else {
+      layers_[l].backward(params_.data(), input, g, grads_.data(), mode, dx);
+    }
+  }
+}
+
+}  // namespace siglab::nn
