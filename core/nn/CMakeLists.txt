@@ -5,6 +5,7 @@ add_library(siglab_nn STATIC
   init.cpp
   mlp.cpp
   param_ops.cpp
+  q_function.cpp
   tanh_gaussian.cpp)
 add_library(siglab::nn ALIAS siglab_nn)
 # Headers are included as "nn/xxx.hpp" (and the header-only "rl/targets.hpp").

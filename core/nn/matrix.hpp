@@ -35,6 +35,11 @@ inline MatMap map_of(float* data, int rows, int cols, int ld) {
 inline ConstMatMap map_of(const float* data, int rows, int cols, int ld) {
   return ConstMatMap(data, rows, cols, Eigen::OuterStride<>(ld));
 }
+// A read-only view of a writable map (Eigen does not convert Map<T> to Map<const T> implicitly).
+inline ConstMatMap as_const(const MatMap& m) {
+  return map_of(static_cast<const float*>(m.data()), static_cast<int>(m.rows()), static_cast<int>(m.cols()),
+                static_cast<int>(m.outerStride()));
+}
 // A dense row-major (n x dim) ABI buffer seen as a (dim x n) matrix.
 inline ConstMatMap batch_view(const float* data, int dim, int n) { return map_of(data, dim, n, dim); }
 
@@ -64,6 +69,7 @@ class Tensor {
   const float* data() const { return data_.data(); }
   MatMap map() { return map_of(data_.data(), rows_, cols_, ld_); }
   ConstMatMap map() const { return map_of(data_.data(), rows_, cols_, ld_); }
+  ConstMatMap cmap() const { return map(); }
 
  private:
   AlignedFloats data_;

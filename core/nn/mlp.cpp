@@ -76,14 +76,14 @@ void Mlp::backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx) 
     throw std::invalid_argument("Mlp::backward: dx has the wrong shape");
   const ConstMatMap x = map_of(ws.x, spec_.in, ws.n, ws.x_ld);
   ws.grad[last].map() = dy;
-  times_derivative(ws.grad[last].map(), static_cast<const Tensor&>(ws.out[last]).map(), layers_[last].act);
+  times_derivative(ws.grad[last].map(), ws.out[last].cmap(), layers_[last].act);
   for (std::size_t l = last + 1; l-- > 0;) {
-    const ConstMatMap input = l == 0 ? x : static_cast<const Tensor&>(ws.out[l - 1]).map();
-    const ConstMatMap g = static_cast<const Tensor&>(ws.grad[l]).map();
+    const ConstMatMap input = l == 0 ? x : ws.out[l - 1].cmap();
+    const ConstMatMap g = ws.grad[l].cmap();
     if (l > 0) {
       MatMap prev_grad = ws.grad[l - 1].map();
       layers_[l].backward(params_.data(), input, g, grads_.data(), mode, &prev_grad);
-      times_derivative(prev_grad, static_cast<const Tensor&>(ws.out[l - 1]).map(), layers_[l - 1].act);
+      times_derivative(prev_grad, ws.out[l - 1].cmap(), layers_[l - 1].act);
     } else {
       layers_[l].backward(params_.data(), input, g, grads_.data(), mode, dx);
     }

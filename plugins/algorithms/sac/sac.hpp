@@ -1,0 +1,118 @@
+// Soft Actor-Critic (Haarnoja et al. 2018), as algorithms.md specifies: twin critics with target
+// copies, a tanh-Gaussian actor, fixed or automatically tuned temperature, and MCAC as an option
+// of the shared critic target (rl/targets.hpp).
+//
+// One update, in the reference code's order:
+//   1. y = r + mask gamma (min_i Qbar_i(s', a') - alpha log pi(a'|s')), a' ~ pi(s'); MCAC bound
+//      (computed once, used by both critics)
+//   2. critics: minimise sum_i mean (Q_i(s,a) - y)^2
+//   3. actor (with the updated critics): minimise mean(alpha log pi(a~|s) - min_i Q_i(s,a~));
+//      the critics pass only input gradients, their weight gradients are never formed
+//   4. auto alpha: minimise -mean(log_alpha (log pi + target_entropy))
+//   5. targets <- (1 - tau) targets + tau critics, every target_update_interval updates
+#pragma once
+
+#include "nn/adam.hpp"
+#include "nn/matrix.hpp"
+#include "nn/mlp.hpp"
+#include "nn/q_function.hpp"
+#include "nn/tanh_gaussian.hpp"
+
+#include <siglab/sdk/components.hpp>
+#include <siglab/sdk/random.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <optional>
+
+namespace siglab::algorithms {
+
+struct SacConfig {
+  std::vector<int> hidden{256, 256};
+  float actor_lr = 3e-4f;
+  float critic_lr = 3e-4f;
+  float alpha_lr = 3e-4f;
+  float gamma = 0.99f;
+  float tau = 0.005f;
+  float alpha = 0.2f;  // the fixed temperature, or the initial one with auto_alpha
+  bool auto_alpha = false;
+  std::optional<float> target_entropy;  // default -|A|
+  uint32_t batch_size = 256;
+  uint32_t target_update_interval = 1;
+  float critic_grad_clip = 0.0f;  // max joint gradient norm of both critics; 0: off
+  float actor_grad_clip = 0.0f;   // 0: off
+  bool mcac = false;
+  bool use_demos = false;
+  uint32_t pretrain_updates = 0;
+  nn::Init actor_init = nn::Init::xavier_uniform;
+  nn::Init critic_init = nn::Init::pytorch_default;
+
+  // Reads a validated config; a missing key takes the default above. Throws sdk::Error
+  // (SIGLAB_E_BAD_CONFIG) on an unknown key or a value out of range.
+  static SacConfig from_json(const nlohmann::json& j);
+};
+
+class Sac final : public sdk::Algorithm {
+ public:
+  static constexpr const char* name = "sac";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "Soft Actor-Critic: twin critics, tanh-Gaussian actor, fixed or automatic temperature; "
+      "mcac=true adds the Monte Carlo lower bound on the critic target";
+  static const char* const config_schema;
+
+  explicit Sac(const sdk::Context& ctx);
+  Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host = nullptr);
+
+  sdk::AlgorithmInfo info() const override;
+  void act(const float* obs, uint32_t n, bool deterministic, float* act) override;
+  void update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep) override;
+  std::vector<uint8_t> save_state() const override;
+  void load_state(std::span<const uint8_t> bytes) override;
+
+  // The steps of update(), public for tests and the benchmark.
+  struct CriticLoss { double loss; double q_mean; };
+  struct ActorLoss { double loss; double log_pi_mean; };
+  // Step 1: fills target() (1 x n).
+  void compute_target(const siglab_batch& batch);
+  // Step 2 without the optimiser: the loss, and both critics' gradients (overwritten).
+  CriticLoss critic_loss(const siglab_batch& batch);
+  // Step 3 without the optimiser: the loss and the actor's gradients (overwritten). eps: the
+  // (act_dim x n) noise, or nullptr to draw it.
+  ActorLoss actor_loss(const siglab_batch& batch, const nn::ConstMatMap* eps = nullptr);
+
+  nn::ConstMatMap target() const { return y_.map(); }
+  nn::Mlp& actor() { return actor_; }
+  nn::QFunction& critic(int i) { return critics_[i]; }
+  nn::QFunction& target_critic(int i) { return targets_[i]; }
+  float alpha() const { return alpha_; }
+  const SacConfig& config() const { return config_; }
+  int64_t updates() const { return updates_; }
+
+ private:
+  void check_batch(const siglab_batch& b) const;
+
+  SacConfig config_;
+  int obs_dim_, act_dim_;
+  sdk::Host host_;
+  sdk::Rng rng_;
+  float target_entropy_;
+
+  nn::Mlp actor_;
+  std::array<nn::QFunction, 2> critics_, targets_;
+  nn::Adam actor_opt_;
+  std::array<nn::Adam, 2> critic_opts_;
+  std::vector<float> log_alpha_, log_alpha_grad_;  // (1) with auto_alpha
+  nn::Adam alpha_opt_;
+  float alpha_;
+  int64_t updates_ = 0;
+
+  // Workspaces, sized on first use and reused by every update (no allocation in steady state).
+  nn::MlpWorkspace actor_ws_, act_ws_;
+  nn::TanhGaussian head_, act_head_;
+  std::array<nn::QWorkspace, 2> critic_ws_, target_ws_;
+  nn::Tensor next_action_, next_value_, y_, dq_, d_action_, d_logp_, d_head_;
+};
+
+}  // namespace siglab::algorithms
