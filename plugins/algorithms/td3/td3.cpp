@@ -1,0 +1,279 @@
+#include "td3.hpp"
+
+#include "nn/checkpoint.hpp"
+#include "nn/param_ops.hpp"
+#include "rl/targets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+namespace siglab::algorithms {
+
+using nn::ConstMatMap;
+using nn::MatMap;
+using sdk::Error;
+
+const char* const Td3::config_schema = R"json({
+  "type": "object",
+  "additionalProperties": false,
+  "properties": {
+    "hidden": {"type": "array", "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
+    "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
+    "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
+    "gamma": {"type": "number", "default": 0.99, "minimum": 0, "maximum": 1, "description": "discount"},
+    "tau": {"type": "number", "default": 0.005, "minimum": 0, "maximum": 1, "description": "soft target update rate"},
+    "policy_noise": {"type": "number", "default": 0.2, "minimum": 0, "description": "std of the target policy smoothing noise"},
+    "noise_clip": {"type": "number", "default": 0.5, "minimum": 0, "description": "clip of the target policy smoothing noise"},
+    "exploration_noise": {"type": "number", "default": 0.1, "minimum": 0, "description": "std of the Gaussian acting noise (actions clipped to [-1,1])"},
+    "policy_delay": {"type": "integer", "default": 2, "minimum": 1, "description": "critic updates per actor and target update"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "transitions per update"},
+    "critic_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max joint gradient norm of the critics; 0 disables"},
+    "actor_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max gradient norm of the actor; 0 disables"},
+    "mcac": {"type": "boolean", "default": false, "description": "Monte Carlo augmented targets y = max(y, G_t); also asks for demos"},
+    "use_demos": {"type": "boolean", "default": false, "description": "seed the replay buffer with demonstrations (implied by mcac)"},
+    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "description": "updates on demonstrations alone before the online loop"},
+    "init": {"type": "string", "enum": ["pytorch", "xavier"], "default": "pytorch", "description": "initialiser of all networks"}
+  }
+})json";
+
+namespace {
+
+[[noreturn]] void bad_config(const std::string& what) { throw Error(SIGLAB_E_BAD_CONFIG, "td3 config: " + what); }
+
+template <class T>
+T read(const nlohmann::json& j, const char* key, T fallback) {
+  if (!j.contains(key)) return fallback;
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    bad_config(std::string(key) + " has the wrong type");
+  }
+}
+
+std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
+
+float clampf(double x, double lo, double hi) { return static_cast<float>(std::min(std::max(x, lo), hi)); }
+
+}  // namespace
+
+Td3Config Td3Config::from_json(const nlohmann::json& j) {
+  if (!j.is_object()) bad_config("not an object");
+  static const std::set<std::string> known = {
+      "hidden", "actor_lr", "critic_lr", "gamma", "tau", "policy_noise", "noise_clip",
+      "exploration_noise", "policy_delay", "batch_size", "critic_grad_clip", "actor_grad_clip",
+      "mcac", "use_demos", "pretrain_updates", "init"};
+  for (const auto& [key, value] : j.items())
+    if (!known.count(key)) bad_config("unknown key \"" + key + "\"");
+  Td3Config c;
+  c.hidden = read(j, "hidden", c.hidden);
+  if (c.hidden.empty()) bad_config("hidden needs at least one layer");
+  for (int h : c.hidden)
+    if (h <= 0 || h > 65536) bad_config("hidden widths must be in 1..65536");
+  c.actor_lr = read(j, "actor_lr", c.actor_lr);
+  c.critic_lr = read(j, "critic_lr", c.critic_lr);
+  c.gamma = read(j, "gamma", c.gamma);
+  c.tau = read(j, "tau", c.tau);
+  c.policy_noise = read(j, "policy_noise", c.policy_noise);
+  c.noise_clip = read(j, "noise_clip", c.noise_clip);
+  c.exploration_noise = read(j, "exploration_noise", c.exploration_noise);
+  c.policy_delay = read(j, "policy_delay", c.policy_delay);
+  c.batch_size = read(j, "batch_size", c.batch_size);
+  c.critic_grad_clip = read(j, "critic_grad_clip", c.critic_grad_clip);
+  c.actor_grad_clip = read(j, "actor_grad_clip", c.actor_grad_clip);
+  c.mcac = read(j, "mcac", c.mcac);
+  c.use_demos = read(j, "use_demos", c.use_demos);
+  c.pretrain_updates = read(j, "pretrain_updates", c.pretrain_updates);
+  if (j.contains("init")) {
+    const std::string s = read<std::string>(j, "init", "");
+    if (s == "pytorch") c.init = nn::Init::pytorch_default;
+    else if (s == "xavier") c.init = nn::Init::xavier_uniform;
+    else bad_config("init must be \"pytorch\" or \"xavier\"");
+  }
+  if (!(c.gamma >= 0 && c.gamma <= 1)) bad_config("gamma must be in [0, 1]");
+  if (!(c.tau >= 0 && c.tau <= 1)) bad_config("tau must be in [0, 1]");
+  if (!(c.actor_lr >= 0 && c.critic_lr >= 0)) bad_config("learning rates must be >= 0");
+  if (!(c.policy_noise >= 0 && c.noise_clip >= 0 && c.exploration_noise >= 0)) bad_config("noise scales must be >= 0");
+  if (c.policy_delay == 0) bad_config("policy_delay must be >= 1");
+  if (c.batch_size == 0) bad_config("batch_size must be >= 1");
+  if (!(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0)) bad_config("gradient clips must be >= 0");
+  return c;
+}
+
+Td3::Td3(const sdk::Context& ctx)
+    : Td3(Td3Config::from_json(ctx.config()), static_cast<int>(ctx.env_spec().obs_dim),
+          static_cast<int>(ctx.env_spec().act_dim), ctx.seed(), ctx.host()) {}
+
+Td3::Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host)
+    : config_(config), obs_dim_(obs_dim), act_dim_(act_dim), host_(host), rng_(seed) {
+  if (obs_dim <= 0 || act_dim <= 0) throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3: obs_dim and act_dim must be > 0");
+  actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, act_dim, nn::Activation::relu, nn::Activation::tanh});
+  actor_.init(config.init, rng_);
+  target_actor_ = actor_;
+  for (int i = 0; i < 2; ++i) {
+    critics_[i] = nn::QFunction(obs_dim, act_dim, config.hidden);
+    critics_[i].net().init(config.init, rng_);
+    targets_[i] = critics_[i];
+    critic_opts_[i] = nn::Adam(critics_[i].net().params().size(), nn::AdamOptions{config.critic_lr});
+  }
+  actor_opt_ = nn::Adam(actor_.params().size(), nn::AdamOptions{config.actor_lr});
+}
+
+sdk::AlgorithmInfo Td3::info() const {
+  sdk::AlgorithmInfo i;
+  i.batch_size = config_.batch_size;
+  i.seq_len = 1;
+  i.wants_demos = config_.mcac || config_.use_demos;
+  i.pretrain_updates = config_.pretrain_updates;
+  i.mc_returns = config_.mcac;
+  return i;
+}
+
+void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
+  const int cols = static_cast<int>(n);
+  const ConstMatMap a = actor_.forward(act_ws_, nn::batch_view(obs, obs_dim_, cols));
+  MatMap out = nn::map_of(act, act_dim_, cols, act_dim_);
+  out = a;
+  if (!deterministic)
+    for (int j = 0; j < cols; ++j)
+      for (int i = 0; i < act_dim_; ++i)
+        out(i, j) = clampf(out(i, j) + config_.exploration_noise * rng_.normal(), -1.0, 1.0);
+}
+
+void Td3::check_batch(const siglab_batch& b) const {
+  if (b.n == 0 || b.seq_len != 1 || static_cast<int>(b.obs_dim) != obs_dim_ ||
+      static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask)
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3 update: batch with missing arrays or the wrong dims");
+  if (config_.mcac && !b.mc_return)
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3 update: mcac needs mc_return in the batch");
+}
+
+void Td3::compute_target(const siglab_batch& b) {
+  const int n = static_cast<int>(b.n);
+  const ConstMatMap next_obs = nn::batch_view(b.next_obs, obs_dim_, n);
+  const ConstMatMap a_bar = target_actor_.forward(target_actor_ws_, next_obs);
+  // Target policy smoothing: clipped noise, then the action clipped to [-1, 1].
+  next_action_.resize(act_dim_, n);
+  MatMap a = next_action_.map();
+  const double c = config_.noise_clip;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < act_dim_; ++i) {
+      const double noise = std::clamp(config_.policy_noise * rng_.normal(), -c, c);
+      a(i, j) = clampf(a_bar(i, j) + noise, -1.0, 1.0);
+    }
+  const ConstMatMap q1 = targets_[0].forward(target_ws_[0], next_obs, next_action_.cmap());
+  const ConstMatMap q2 = targets_[1].forward(target_ws_[1], next_obs, next_action_.cmap());
+  next_value_.resize(1, n);
+  next_value_.map() = q1.cwiseMin(q2);
+  y_.resize(1, n);
+  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
+                    config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
+                    rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
+}
+
+Td3::CriticLoss Td3::critic_loss(const siglab_batch& b) {
+  const int n = static_cast<int>(b.n);
+  const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n), act = nn::batch_view(b.act, act_dim_, n);
+  const ConstMatMap y = y_.cmap();
+  dq_.resize(1, n);
+  double loss = 0.0, q_sum = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const ConstMatMap q = critics_[i].forward(critic_ws_[i], obs, act);
+    MatMap dq = dq_.map();
+    dq = q - y;
+    loss += static_cast<double>(dq.squaredNorm()) / n;
+    q_sum += static_cast<double>(q.sum());
+    dq *= 2.0f / static_cast<float>(n);  // d/dq of mean (q - y)^2
+    critics_[i].backward_params(critic_ws_[i], dq_.cmap(), nn::GradMode::overwrite);
+  }
+  return {loss, q_sum / (2.0 * n)};
+}
+
+double Td3::actor_loss(const siglab_batch& b) {
+  const int n = static_cast<int>(b.n);
+  const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n);
+  const ConstMatMap a = actor_.forward(actor_ws_, obs);
+  const ConstMatMap q1 = critics_[0].forward(critic_ws_[0], obs, a);
+  const double loss = -static_cast<double>(q1.cast<double>().sum()) / n;
+  dq_.resize(1, n);
+  dq_.map().setConstant(-1.0f / static_cast<float>(n));
+  const ConstMatMap d_action = critics_[0].backward_action(critic_ws_[0], dq_.cmap());
+  actor_.backward(actor_ws_, d_action, nn::GradMode::overwrite, nullptr);
+  return loss;
+}
+
+void Td3::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /*timestep*/) {
+  check_batch(b);
+  compute_target(b);
+  const CriticLoss c = critic_loss(b);
+  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, "td3: critic loss diverged (NaN/Inf)");
+  if (config_.critic_grad_clip > 0)
+    nn::clip_grad_norm({critics_[0].net().grads(), critics_[1].net().grads()}, config_.critic_grad_clip);
+  for (int i = 0; i < 2; ++i) critic_opts_[i].step(critics_[i].net().params(), critics_[i].net().grads());
+  ++updates_;
+
+  if (updates_ % config_.policy_delay == 0) {
+    const double la = actor_loss(b);
+    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, "td3: actor loss diverged (NaN/Inf)");
+    if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
+    actor_opt_.step(actor_.params(), actor_.grads());
+    nn::soft_update(target_actor_.params(), actor_.params(), config_.tau);
+    for (int i = 0; i < 2; ++i) nn::soft_update(targets_[i].net().params(), critics_[i].net().params(), config_.tau);
+    last_actor_loss_ = la;
+    host_.report("loss/actor", la);
+  }
+  host_.report("loss/critic", c.loss);
+  host_.report("q/mean", c.q_mean);
+}
+
+namespace {
+constexpr uint32_t kMagic = 0x31334454;  // "TD31"
+}
+
+std::vector<uint8_t> Td3::save_state() const {
+  nn::ByteWriter w;
+  w.put(kMagic);
+  w.put<int32_t>(obs_dim_);
+  w.put<int32_t>(act_dim_);
+  auto& self = const_cast<Td3&>(*this);  // the Adam accessors are non-const; nothing is modified
+  nn::save_params(w, actor_);
+  nn::save_params(w, target_actor_);
+  for (int i = 0; i < 2; ++i) {
+    nn::save_params(w, critics_[i].net());
+    nn::save_params(w, targets_[i].net());
+  }
+  nn::save_adam(w, self.actor_opt_);
+  for (int i = 0; i < 2; ++i) nn::save_adam(w, self.critic_opts_[i]);
+  w.put(updates_);
+  w.put(last_actor_loss_);
+  w.put(rng_);
+  return w.take();
+}
+
+void Td3::load_state(std::span<const uint8_t> bytes) {
+  try {
+    nn::ByteReader r(bytes);
+    if (r.get<uint32_t>() != kMagic) throw std::runtime_error("not a TD3 state");
+    if (r.get<int32_t>() != obs_dim_ || r.get<int32_t>() != act_dim_)
+      throw std::runtime_error("state of a task with other dimensions");
+    Td3 next = *this;  // a failed load leaves this instance as it was
+    nn::load_params(r, next.actor_);
+    nn::load_params(r, next.target_actor_);
+    for (int i = 0; i < 2; ++i) {
+      nn::load_params(r, next.critics_[i].net());
+      nn::load_params(r, next.targets_[i].net());
+    }
+    nn::load_adam(r, next.actor_opt_);
+    for (int i = 0; i < 2; ++i) nn::load_adam(r, next.critic_opts_[i]);
+    next.updates_ = r.get<int64_t>();
+    next.last_actor_loss_ = r.get<double>();
+    next.rng_ = r.get<sdk::Rng>();
+    if (!r.done()) throw std::runtime_error("trailing bytes");
+    *this = std::move(next);
+  } catch (const std::runtime_error& e) {
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string("td3 load_state: ") + e.what());
+  }
+}
+
+}  // namespace siglab::algorithms

@@ -1,0 +1,103 @@
+// Twin Delayed DDPG (Fujimoto et al. 2018), as algorithms.md specifies: twin critics with target
+// copies, a deterministic tanh actor with a target copy, target policy smoothing, delayed actor and
+// target updates, and MCAC as an option of the shared critic target (rl/targets.hpp).
+//
+// One update:
+//   1. a' = clip(pibar(s') + clip(N(0, sigma^2), -c, c), -1, 1); y = r + mask gamma min_i Qbar_i(s', a');
+//      MCAC bound (computed once, used by both critics)
+//   2. critics: minimise sum_i mean (Q_i(s,a) - y)^2
+//   3. every policy_delay-th update: actor minimises -mean Q1(s, pi(s)) (Q1 passes only input
+//      gradients), then actor and critic targets move by tau
+#pragma once
+
+#include "nn/adam.hpp"
+#include "nn/matrix.hpp"
+#include "nn/mlp.hpp"
+#include "nn/q_function.hpp"
+
+#include <siglab/sdk/components.hpp>
+#include <siglab/sdk/random.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+
+namespace siglab::algorithms {
+
+struct Td3Config {
+  std::vector<int> hidden{256, 256};
+  float actor_lr = 3e-4f;
+  float critic_lr = 3e-4f;
+  float gamma = 0.99f;
+  float tau = 0.005f;
+  float policy_noise = 0.2f;       // std of the target smoothing noise
+  float noise_clip = 0.5f;         // its clip
+  float exploration_noise = 0.1f;  // std of the acting noise
+  uint32_t policy_delay = 2;       // critic updates per actor (and target) update
+  uint32_t batch_size = 256;
+  float critic_grad_clip = 0.0f;   // 0: off
+  float actor_grad_clip = 0.0f;    // 0: off
+  bool mcac = false;
+  bool use_demos = false;
+  uint32_t pretrain_updates = 0;
+  nn::Init init = nn::Init::pytorch_default;
+
+  static Td3Config from_json(const nlohmann::json& j);
+};
+
+class Td3 final : public sdk::Algorithm {
+ public:
+  static constexpr const char* name = "td3";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "TD3: twin critics, deterministic tanh actor, target policy smoothing, delayed actor updates; "
+      "mcac=true adds the Monte Carlo lower bound on the critic target";
+  static const char* const config_schema;
+
+  explicit Td3(const sdk::Context& ctx);
+  Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host = nullptr);
+
+  sdk::AlgorithmInfo info() const override;
+  void act(const float* obs, uint32_t n, bool deterministic, float* act) override;
+  void update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep) override;
+  std::vector<uint8_t> save_state() const override;
+  void load_state(std::span<const uint8_t> bytes) override;
+
+  // The steps of update(), public for tests and the benchmark.
+  struct CriticLoss { double loss; double q_mean; };
+  void compute_target(const siglab_batch& batch);
+  CriticLoss critic_loss(const siglab_batch& batch);
+  // The actor loss -mean Q1(s, pi(s)) and the actor's gradients (overwritten).
+  double actor_loss(const siglab_batch& batch);
+
+  nn::ConstMatMap target() const { return y_.map(); }
+  // The smoothed target actions a' (act_dim x n) of the last compute_target.
+  nn::ConstMatMap next_action() const { return next_action_.map(); }
+  nn::Mlp& actor() { return actor_; }
+  nn::Mlp& target_actor() { return target_actor_; }
+  nn::QFunction& critic(int i) { return critics_[i]; }
+  nn::QFunction& target_critic(int i) { return targets_[i]; }
+  const Td3Config& config() const { return config_; }
+  int64_t updates() const { return updates_; }
+
+ private:
+  void check_batch(const siglab_batch& b) const;
+
+  Td3Config config_;
+  int obs_dim_, act_dim_;
+  sdk::Host host_;
+  sdk::Rng rng_;
+
+  nn::Mlp actor_, target_actor_;
+  std::array<nn::QFunction, 2> critics_, targets_;
+  nn::Adam actor_opt_;
+  std::array<nn::Adam, 2> critic_opts_;
+  int64_t updates_ = 0;
+  double last_actor_loss_ = 0.0;
+
+  nn::MlpWorkspace actor_ws_, target_actor_ws_, act_ws_;
+  std::array<nn::QWorkspace, 2> critic_ws_, target_ws_;
+  nn::Tensor next_action_, next_value_, y_, dq_;
+};
+
+}  // namespace siglab::algorithms
