@@ -6,10 +6,33 @@
 #include "nn/bytes.hpp"
 #include "nn/mlp.hpp"
 
+#include <siglab/sdk/random.hpp>
+
+#include <array>
+#include <cstring>
+#include <type_traits>
+
 namespace siglab::nn {
 
 inline void save_params(ByteWriter& w, const Mlp& net) { w.put_array(net.params()); }
 inline void load_params(ByteReader& r, Mlp& net) { r.get_array(net.params()); }
+
+// sdk::Rng is trivially copyable but has 7 padding bytes after its last member (a bool), whose
+// values are indeterminate: copying the whole object would make two equal states compare unequal.
+// Its members are private and standard-layout (declaration order: uint64_t[4], double, bool), so
+// the meaningful bytes are the first kRngBytes. (An accessor in the SDK would be cleaner.)
+inline constexpr std::size_t kRngBytes = 4 * sizeof(uint64_t) + sizeof(double) + sizeof(bool);
+static_assert(std::is_standard_layout_v<sdk::Rng> && sizeof(sdk::Rng) >= kRngBytes);
+
+inline void save_rng(ByteWriter& w, const sdk::Rng& rng) {
+  std::array<uint8_t, kRngBytes> bytes;
+  std::memcpy(bytes.data(), &rng, kRngBytes);
+  w.put(bytes);
+}
+inline void load_rng(ByteReader& r, sdk::Rng& rng) {
+  const auto bytes = r.get<std::array<uint8_t, kRngBytes>>();
+  std::memcpy(static_cast<void*>(&rng), bytes.data(), kRngBytes);
+}
 
 inline void save_adam(ByteWriter& w, Adam& adam) {
   w.put<int64_t>(adam.step_count());

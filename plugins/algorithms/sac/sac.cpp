@@ -282,7 +282,7 @@ std::vector<uint8_t> Sac::save_state() const {
   nn::save_adam(w, self.alpha_opt_);
   w.put(alpha_);
   w.put(updates_);
-  w.put(rng_);
+  nn::save_rng(w, rng_);
   return w.take();
 }
 
@@ -305,7 +305,7 @@ void Sac::load_state(std::span<const uint8_t> bytes) {
     nn::load_adam(r, next.alpha_opt_);
     next.alpha_ = r.get<float>();
     next.updates_ = r.get<int64_t>();
-    next.rng_ = r.get<sdk::Rng>();
+    nn::load_rng(r, next.rng_);
     if (!r.done()) throw std::runtime_error("trailing bytes");
     *this = std::move(next);
   } catch (const std::runtime_error& e) {

@@ -247,7 +247,7 @@ std::vector<uint8_t> Td3::save_state() const {
   for (int i = 0; i < 2; ++i) nn::save_adam(w, self.critic_opts_[i]);
   w.put(updates_);
   w.put(last_actor_loss_);
-  w.put(rng_);
+  nn::save_rng(w, rng_);
   return w.take();
 }
 
@@ -268,7 +268,7 @@ void Td3::load_state(std::span<const uint8_t> bytes) {
     for (int i = 0; i < 2; ++i) nn::load_adam(r, next.critic_opts_[i]);
     next.updates_ = r.get<int64_t>();
     next.last_actor_loss_ = r.get<double>();
-    next.rng_ = r.get<sdk::Rng>();
+    nn::load_rng(r, next.rng_);
     if (!r.done()) throw std::runtime_error("trailing bytes");
     *this = std::move(next);
   } catch (const std::runtime_error& e) {

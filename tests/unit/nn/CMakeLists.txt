@@ -7,7 +7,7 @@ siglab_add_test(siglab_nn_test
 
 siglab_add_test(siglab_targets_test SOURCES targets_test.cpp LINK siglab_nn LABELS unit)
 
-if(FALSE AND TARGET siglab_sac_core AND TARGET siglab_td3_core)
+if(TARGET siglab_sac_core AND TARGET siglab_td3_core)
   siglab_add_test(siglab_algorithms_nn_test
     SOURCES sac_test.cpp td3_test.cpp
     LINK siglab_sac_core siglab_td3_core
