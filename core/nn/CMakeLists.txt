@@ -17,3 +17,10 @@ target_link_libraries(siglab_nn PUBLIC Eigen3::Eigen siglab::sdk)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(siglab_nn PUBLIC -Wno-maybe-uninitialized)
 endif()
+# Eigen's GEMM packs its operands into blocks it allocates per product: on the heap when they exceed
+# EIGEN_STACK_ALLOCATION_LIMIT (128 KiB by default), which a 256x256x256 product does (2 mallocs
+# per GEMM, ~40 per SAC update). Raised so the blocks (at most ~1 MiB together, bounded by the
+# cache-sized blocking) live on the stack: updates then make no allocation at all (alloc_test.cpp).
+# Threads running updates need a stack of a few MiB (the Linux default is 8 MiB). PUBLIC, because
+# every translation unit that instantiates these products must agree on it (one definition rule).
+target_compile_definitions(siglab_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=2097152)

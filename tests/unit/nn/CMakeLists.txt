@@ -13,3 +13,8 @@ if(TARGET siglab_sac_core AND TARGET siglab_td3_core)
     LINK siglab_sac_core siglab_td3_core
     LABELS unit)
 endif()
+
+# Its own executable: it interposes malloc to count allocations.
+if(TARGET siglab_sac_core AND TARGET siglab_td3_core AND NOT SIGLAB_SANITIZE)
+  siglab_add_test(siglab_nn_alloc_test SOURCES alloc_test.cpp LINK siglab_sac_core siglab_td3_core LABELS unit)
+endif()

@@ -1,0 +1,31 @@
+# siglab_nn_bench: SAC/TD3 update speed, GEMM shapes, Adam; prints figures, asserts nothing.
+if(NOT (TARGET siglab_sac_core AND TARGET siglab_td3_core))
+  return()
+endif()
+add_executable(siglab_nn_bench nn_bench.cpp)
+target_link_libraries(siglab_nn_bench PRIVATE siglab_sac_core siglab_td3_core)
+
+# The same code compiled with OpenMP, the only way Eigen's GEMM uses more than one thread
+# (Eigen::setNbThreads is a no-op without it). Plugins stay single-threaded: a sweep runs one
+# process per core, and libgomp inside dlopen'ed modules is a liability.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  set(_sources "")
+  foreach(lib siglab_nn siglab_sac_core siglab_td3_core)
+    get_target_property(_dir ${lib} SOURCE_DIR)
+    get_target_property(_srcs ${lib} SOURCES)
+    foreach(s ${_srcs})
+      list(APPEND _sources ${_dir}/${s})
+    endforeach()
+  endforeach()
+  add_executable(siglab_nn_bench_omp nn_bench.cpp ${_sources})
+  target_include_directories(siglab_nn_bench_omp PRIVATE ${PROJECT_SOURCE_DIR}/core
+    ${PROJECT_SOURCE_DIR}/plugins/algorithms/sac ${PROJECT_SOURCE_DIR}/plugins/algorithms/td3)
+  target_link_libraries(siglab_nn_bench_omp PRIVATE Eigen3::Eigen siglab::sdk nlohmann_json::nlohmann_json
+                                                    OpenMP::OpenMP_CXX)
+  get_target_property(_opts siglab_nn INTERFACE_COMPILE_OPTIONS)
+  if(_opts)
+    target_compile_options(siglab_nn_bench_omp PRIVATE ${_opts})
+  endif()
+  target_compile_definitions(siglab_nn_bench_omp PRIVATE SIGLAB_BENCH_OPENMP)
+endif()
