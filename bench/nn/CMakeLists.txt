@@ -29,3 +29,11 @@ if(OpenMP_CXX_FOUND)
   endif()
   target_compile_definitions(siglab_nn_bench_omp PRIVATE SIGLAB_BENCH_OPENMP)
 endif()
+
+# Pendulum learning check without the trainer (loads the pendulum plugin through its C ABI).
+if(TARGET siglab_pendulum)
+  add_executable(siglab_pendulum_check pendulum_check.cpp)
+  target_link_libraries(siglab_pendulum_check PRIVATE siglab_sac_core siglab_td3_core ${CMAKE_DL_LIBS})
+  target_compile_definitions(siglab_pendulum_check PRIVATE SIGLAB_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(siglab_pendulum_check siglab_pendulum)
+endif()

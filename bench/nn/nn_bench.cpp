@@ -14,6 +14,10 @@
 
 #include <sys/resource.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include <cstdlib>
 #include <ctime>
 #include <cstdio>
@@ -112,6 +116,33 @@ double peak_rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// The core's FP32 FMA peak, measured: 12 independent 512-bit FMA chains (enough to cover the
+// latency), so the loop is throughput-bound. Zen 4 executes a 512-bit FMA as two 256-bit halves
+// on its two FMA pipes: 32 FLOP/cycle, not the 64 of a core with two 512-bit FMA units.
+double fma_peak_gflops() {
+#if defined(__AVX512F__)
+  const __m512 b = _mm512_set1_ps(0.999999f), c = _mm512_set1_ps(1e-7f);
+  __m512 a0 = _mm512_set1_ps(1.0f), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0,
+         a8 = a0, a9 = a0, a10 = a0, a11 = a0;
+  const long n = quick ? 5000000 : 40000000;
+  const double t0 = now_s();
+  for (long i = 0; i < n; ++i) {
+    a0 = _mm512_fmadd_ps(a0, b, c); a1 = _mm512_fmadd_ps(a1, b, c); a2 = _mm512_fmadd_ps(a2, b, c);
+    a3 = _mm512_fmadd_ps(a3, b, c); a4 = _mm512_fmadd_ps(a4, b, c); a5 = _mm512_fmadd_ps(a5, b, c);
+    a6 = _mm512_fmadd_ps(a6, b, c); a7 = _mm512_fmadd_ps(a7, b, c); a8 = _mm512_fmadd_ps(a8, b, c);
+    a9 = _mm512_fmadd_ps(a9, b, c); a10 = _mm512_fmadd_ps(a10, b, c); a11 = _mm512_fmadd_ps(a11, b, c);
+    asm volatile("" : "+v"(a0), "+v"(a1), "+v"(a2), "+v"(a3), "+v"(a4), "+v"(a5), "+v"(a6), "+v"(a7),
+                 "+v"(a8), "+v"(a9), "+v"(a10), "+v"(a11));
+  }
+  const double t = now_s() - t0;
+  volatile float sink = _mm512_reduce_add_ps(_mm512_add_ps(a0, a11));
+  (void)sink;
+  return static_cast<double>(n) * 12 * 32 / t / 1e9;
+#else
+  return 0.0;
+#endif
 }
 
 void gemm_table() {
@@ -243,6 +274,7 @@ int main(int argc, char** argv) {
   std::printf("load average (1 min) at start %.2f; 1-thread times are thread CPU time, 2-thread rows wall time\n",
               load_average());
   Eigen::setNbThreads(1);
+  std::printf("FP32 FMA peak of one core, measured: %.1f GFLOP/s\n", fma_peak_gflops());
   gemm_table();
   elementwise_table();
   sac_phases();
