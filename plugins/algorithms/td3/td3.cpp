@@ -19,7 +19,7 @@ const char* const Td3::config_schema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "hidden": {"type": "array", "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
+    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 65536}, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
     "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
     "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
     "gamma": {"type": "number", "default": 0.99, "minimum": 0, "maximum": 1, "description": "discount"},
