@@ -32,6 +32,8 @@ class Adam {
   int64_t& step_count() { return t_; }
   std::vector<float>& first_moment() { return m_; }
   std::vector<float>& second_moment() { return v_; }
+  const std::vector<float>& first_moment() const { return m_; }
+  const std::vector<float>& second_moment() const { return v_; }
 
  private:
   AdamOptions options_;

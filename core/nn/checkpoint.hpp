@@ -34,8 +34,8 @@ inline void load_rng(ByteReader& r, sdk::Rng& rng) {
   std::memcpy(static_cast<void*>(&rng), bytes.data(), kRngBytes);
 }
 
-inline void save_adam(ByteWriter& w, Adam& adam) {
-  w.put<int64_t>(adam.step_count());
+inline void save_adam(ByteWriter& w, const Adam& adam) {
+  w.put<int64_t>(adam.steps());
   w.put_array(std::span<const float>(adam.first_moment()));
   w.put_array(std::span<const float>(adam.second_moment()));
 }

@@ -236,15 +236,14 @@ std::vector<uint8_t> Td3::save_state() const {
   w.put(kMagic);
   w.put<int32_t>(obs_dim_);
   w.put<int32_t>(act_dim_);
-  auto& self = const_cast<Td3&>(*this);  // the Adam accessors are non-const; nothing is modified
   nn::save_params(w, actor_);
   nn::save_params(w, target_actor_);
   for (int i = 0; i < 2; ++i) {
     nn::save_params(w, critics_[i].net());
     nn::save_params(w, targets_[i].net());
   }
-  nn::save_adam(w, self.actor_opt_);
-  for (int i = 0; i < 2; ++i) nn::save_adam(w, self.critic_opts_[i]);
+  nn::save_adam(w, actor_opt_);
+  for (int i = 0; i < 2; ++i) nn::save_adam(w, critic_opts_[i]);
   w.put(updates_);
   w.put(last_actor_loss_);
   nn::save_rng(w, rng_);
