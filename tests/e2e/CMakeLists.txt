@@ -7,3 +7,5 @@ add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation
 siglab_add_test(out_of_tree_plugin_test SOURCES out_of_tree_plugin_test.cpp LABELS e2e TIMEOUT 600)
 add_dependencies(out_of_tree_plugin_test siglab siglab_pendulum siglab_random)
 target_compile_definitions(out_of_tree_plugin_test PRIVATE SIGLAB_TEST_CMAKE="${CMAKE_COMMAND}")
+siglab_add_test(learning_test SOURCES learning_test.cpp LABELS "e2e;slow" TIMEOUT 900)
+add_dependencies(learning_test siglab siglab_pendulum siglab_sac siglab_td3)
