@@ -5,9 +5,13 @@ add_library(siglab_odekit STATIC
   bodies.cpp
   gripper.cpp
   tabletop.cpp
-  scene.cpp)
+  scene.cpp
+  panda.cpp
+  arm_controller.cpp
+  arm.cpp
+  arm_task.cpp)
 target_include_directories(siglab_odekit PUBLIC ${PROJECT_SOURCE_DIR}/plugins/envs)
-target_link_libraries(siglab_odekit PUBLIC PkgConfig::ODE siglab::sdk)
+target_link_libraries(siglab_odekit PUBLIC PkgConfig::ODE siglab::sdk Eigen3::Eigen)
 # Its code ends up inside plugin modules built with hidden visibility.
 set_target_properties(siglab_odekit PROPERTIES
   CXX_VISIBILITY_PRESET hidden

@@ -39,6 +39,10 @@ Gripper::Gripper(World& world, const GripperParams& p) : params_(p) {
   }
 }
 
+double servo_speed(double target, double position, double gain, double max_speed) {
+  return std::clamp(gain * (target - position), -max_speed, max_speed);
+}
+
 void Gripper::set_finger_target(double travel) { finger_target_ = std::clamp(travel, 0.0, params_.travel); }
 
 void Gripper::drive(const Vec3& target, double dt) {
@@ -47,9 +51,8 @@ void Gripper::drive(const Vec3& target, double dt) {
   dBodySetAngularVel(palm_, 0, 0, 0);
   for (int i = 0; i < 2; ++i) {
     if (!sliders_[i]) continue;
-    const double v = std::clamp(params_.finger_gain * (finger_target_ - finger(i)), -params_.finger_max_speed,
-                                params_.finger_max_speed);
-    dJointSetSliderParam(sliders_[i], dParamVel, v);
+    dJointSetSliderParam(sliders_[i], dParamVel,
+                         servo_speed(finger_target_, finger(i), params_.finger_gain, params_.finger_max_speed));
   }
 }
 

@@ -29,6 +29,9 @@ struct GripperParams {
   double mu = 1.0;                   // finger friction
 };
 
+// Speed command of a position-servoed slider: gain * (target - position), clipped to +-max_speed.
+double servo_speed(double target, double position, double gain, double max_speed);
+
 class Gripper {
  public:
   Gripper(World& world, const GripperParams& params);

@@ -1,0 +1,70 @@
+#include "odekit/arm_task.hpp"
+
+#include "odekit/config.hpp"
+#include "odekit/world.hpp"
+
+#include <algorithm>
+
+namespace odekit {
+
+ArmTaskConfig read_arm_task_config(const nlohmann::json& config) {
+  ArmTaskConfig c;
+  c.horizon = static_cast<uint32_t>(config_int(config, "horizon", 50, 1, 100000));
+  c.substeps = static_cast<int>(config_int(config, "substeps", 10, 1, 1000));
+  c.dt = config_number(config, "physics_dt", 0.005, 0.0005, 0.01);
+  c.finger_force = config_number(config, "finger_force", 20.0, 1.0, 200.0);
+  return c;
+}
+
+panda::Joints sample_start_posture(siglab::sdk::Rng& rng) {
+  panda::Joints q;
+  for (int i = 0; i < panda::kDof; ++i) q[i] = panda::kStart[i] + rng.normal(0.0, 0.02);
+  return q;
+}
+
+Vec3 mount_base(const Vec3& tcp) {
+  panda::Joints q;
+  for (int i = 0; i < panda::kDof; ++i) q[i] = panda::kStart[i];
+  const Eigen::Vector3d p = panda::tcp(q).translation();
+  return {tcp[0] - p.x(), tcp[1] - p.y(), tcp[2] - p.z()};
+}
+
+void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws) {
+  const Eigen::Isometry3d now = arm.tcp();
+  Eigen::Isometry3d t = arm.target();
+  Eigen::Vector3d p = t.translation() + kArmMoveScale * Eigen::Vector3d(act[0], act[1], act[2]);
+  for (int i = 0; i < 3; ++i) p[i] = std::clamp(p[i], ws.lo[i], ws.hi[i]);
+  const Eigen::Vector3d lead = p - now.translation();
+  if (lead.norm() > kMaxLead) p = now.translation() + lead * (kMaxLead / lead.norm());
+  const Eigen::Vector3d w = kArmTurnScale * Eigen::Vector3d(act[3], act[4], act[5]);
+  Eigen::Quaterniond r(t.linear());
+  if (w.norm() > 0) r = Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized())) * r;
+  const Eigen::Quaterniond cur(now.linear());
+  if (const double ang = cur.angularDistance(r); ang > kMaxTurnLead) r = cur.slerp(kMaxTurnLead / ang, r);
+  t.linear() = r.normalized().toRotationMatrix();
+  t.translation() = p;
+  arm.set_target(t);
+  arm.set_gripper(act[6]);
+}
+
+void run_arm_step(World& world, Arm& arm, int substeps, double dt) {
+  for (int k = 0; k < substeps; ++k) {
+    arm.drive(dt);
+    world.step(dt);
+  }
+}
+
+void act_toward(const Arm& arm, const Eigen::Vector3d& goal, const Eigen::Quaterniond& orientation, double gripper,
+                std::span<float> act, double speed) {
+  const Eigen::Isometry3d now = arm.tcp();
+  const Eigen::Vector3d d = (goal - now.translation()) / kArmMoveScale;
+  const Eigen::AngleAxisd r(orientation.toRotationMatrix() * now.linear().transpose());
+  const Eigen::Vector3d w = r.angle() * r.axis() / kArmTurnScale;
+  for (int i = 0; i < 3; ++i) {
+    act[i] = static_cast<float>(std::clamp(d[i], -speed, speed));
+    act[3 + i] = static_cast<float>(std::clamp(w[i], -1.0, 1.0));
+  }
+  act[6] = static_cast<float>(std::clamp(gripper, -1.0, 1.0));
+}
+
+}  // namespace odekit
