@@ -24,33 +24,11 @@ Eigen::Quaterniond down_turned(double yaw) {
 
 }  // namespace
 
-Lift::Lift(const sdk::Context& ctx) : host_(ctx.host()), config_(odekit::read_arm_task_config(ctx.config())) {}
-
-Lift::~Lift() {
-  arm_.reset();
-  world_.reset();
-}
-
-const odekit::Workspace& Lift::workspace() { return kWorkspace; }
-
-sdk::EnvSpec Lift::spec() const {
-  sdk::EnvSpec s;
-  s.obs_dim = 42;
-  s.act_dim = 7;
-  s.horizon = config_.horizon;
-  s.act_low.assign(7, -1.0f);
-  s.act_high.assign(7, 1.0f);
-  s.reward_levels = {-1.0f, 0.0f};
-  s.level_terminal = {0, 1};
-  s.level_success = {0, 1};
-  s.has_demonstrator = true;
-  s.control_dt = config_.substeps * config_.dt;
-  return s;
-}
+const odekit::Workspace& Lift::lift_workspace() { return kWorkspace; }
 
 void Lift::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_pos, double yaw) {
   arm_.reset();
-  world_ = std::make_unique<odekit::World>(world_params_, &host_);
+  make_world();
   // The table top is a plane (box-plane contacts are cheap), drawn as the table's slab.
   odekit::add_floor(*world_, kTableTop, kCubeMu);
   world_->add_visual(odekit::box_shape(SIGLAB_SCENE_ROLE_FIXTURE, {kTableSize, kTableSize, 0.05},
@@ -60,50 +38,18 @@ void Lift::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_
   cube_ = odekit::add_box(*world_, size, kDensity * size[0] * size[1] * size[2], cube_pos, kCubeMu,
                           {r.w(), r.x(), r.y(), r.z()});
   odekit::World::set_role(cube_.geom, SIGLAB_SCENE_ROLE_TARGET);
-  odekit::ArmParams p;
-  p.base = odekit::mount_base({0, 0, kTableTop + kStartHeight});
-  p.finger_force = config_.finger_force;
-  arm_ = std::make_unique<odekit::Arm>(*world_, p, q, odekit::panda::kFingerTravel);
+  arm_ = std::make_unique<odekit::Arm>(*world_, arm_params({0, 0, kTableTop + kStartHeight}), q,
+                                       odekit::panda::kFingerTravel);
 }
 
-void Lift::reset(uint64_t seed, std::span<float> obs) {
-  rng_.reseed(seed);
-  const odekit::panda::Joints q = odekit::sample_start_posture(rng_);
-  for (double& h : half_) h = rng_.uniform(kHalfLo, kHalfHi);
-  const double x = rng_.uniform(-kPlace, kPlace), y = rng_.uniform(-kPlace, kPlace);
-  const double yaw = rng_.uniform(-EIGEN_PI, EIGEN_PI);
+void Lift::build(const odekit::panda::Joints& q) {
+  for (double& h : half_) h = rng().uniform(kHalfLo, kHalfHi);
+  const double x = rng().uniform(-kPlace, kPlace), y = rng().uniform(-kPlace, kPlace);
+  const double yaw = rng().uniform(-EIGEN_PI, EIGEN_PI);
   build_scene(q, {x, y, kTableTop + half_[2]}, yaw);
-  world_->seed_rand(seed);
-  steps_ = 0;
-  done_ = false;
-  observe(obs);
 }
 
-void Lift::require_running(const char* what) const {
-  if (!world_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("lift: ") + what + " before reset");
-  if (done_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("lift: ") + what + " after the episode ended");
-}
-
-sdk::StepResult Lift::step(std::span<const float> act, std::span<float> next_obs) {
-  require_running("step");
-  float a[7];
-  for (int i = 0; i < 7; ++i) a[i] = std::clamp(act[i], -1.0f, 1.0f);
-  odekit::apply_arm_action(*arm_, a, kWorkspace);
-  odekit::run_arm_step(*world_, *arm_, config_.substeps, config_.dt);
-  ++steps_;
-  if (!arm_->finite() || !odekit::finite_state(cube_.body)) {
-    done_ = true;
-    throw sdk::Error(SIGLAB_E_NUMERIC, "lift: the simulation diverged (non-finite state); reset the episode");
-  }
-  observe(next_obs);
-  sdk::StepResult r;
-  r.success = odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess;
-  r.reward = r.success ? 0.0f : -1.0f;
-  r.terminated = r.success;
-  r.truncated = !r.terminated && steps_ >= config_.horizon;
-  done_ = r.terminated || r.truncated;
-  return r;
-}
+bool Lift::success() const { return odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess; }
 
 void Lift::demo_act(std::span<float> act) {
   require_running("demo_act");
@@ -142,14 +88,9 @@ constexpr uint32_t kStateMagic = 0x4c494631;  // "LIF1"
 
 std::vector<uint8_t> Lift::save_state() const {
   odekit::StateWriter out;
-  out.put(kStateMagic);
-  out.put(static_cast<uint8_t>(world_ ? 1 : 0));
+  save_header(out, kStateMagic);
   if (world_) {
-    out.put(steps_);
-    out.put(static_cast<uint8_t>(done_));
-    out.put(rng_);
     out.put(half_);
-    out.put(world_->rand_state());
     out.put(odekit::body_state(cube_.body));
     arm_->save(out);
   }
@@ -158,18 +99,8 @@ std::vector<uint8_t> Lift::save_state() const {
 
 void Lift::load_state(std::span<const uint8_t> bytes) {
   odekit::StateReader in(bytes, "lift");
-  if (in.get<uint32_t>() != kStateMagic) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "lift state: not a lift checkpoint");
-  if (in.get<uint8_t>() == 0) {
-    in.finish();
-    arm_.reset();
-    world_.reset();
-    return;
-  }
-  const auto steps = in.get<uint32_t>();
-  const bool done = in.get<uint8_t>() != 0;
-  const auto rng = in.get<sdk::Rng>();
+  if (!load_header(in, kStateMagic)) return;
   half_ = in.get<odekit::Vec3>();
-  const auto rand_state = in.get<unsigned long>();
   const auto cube = in.get<odekit::BodyState>();
   odekit::panda::Joints q;
   for (int i = 0; i < odekit::panda::kDof; ++i) q[i] = odekit::panda::kStart[i];
@@ -177,10 +108,7 @@ void Lift::load_state(std::span<const uint8_t> bytes) {
   odekit::set_body_state(cube_.body, cube);
   arm_->load(in);
   in.finish();
-  world_->set_rand_state(rand_state);
-  steps_ = steps;
-  done_ = done;
-  rng_ = rng;
+  finish_load();
 }
 
 void Lift::observe(std::span<float> obs) const {
@@ -195,10 +123,6 @@ void Lift::observe(std::span<float> obs) const {
   for (int i = 0; i < 3; ++i) obs[3 + i] = static_cast<float>(q[1 + i]);
   obs[6] = static_cast<float>(q[0]);
   arm_->write_proprio(obs.subspan(10, odekit::Arm::kProprioDim));
-}
-
-void Lift::scene(std::vector<siglab_scene_shape>& out) const {
-  if (world_) odekit::collect_scene(*world_, out);
 }
 
 }  // namespace siglab::envs

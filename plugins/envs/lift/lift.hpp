@@ -2,17 +2,11 @@
 // used it, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
-#include <odekit/arm_task.hpp>
-#include <odekit/scene.hpp>
-
-#include <siglab/sdk/components.hpp>
-#include <siglab/sdk/random.hpp>
-
-#include <memory>
+#include <odekit/arm_env.hpp>
 
 namespace siglab::envs {
 
-class Lift final : public sdk::Env {
+class Lift final : public odekit::ArmEnv {
  public:
   static constexpr const char* name = "lift";
   static constexpr const char* version = "1.0.0";
@@ -28,43 +22,27 @@ class Lift final : public sdk::Env {
   static constexpr double kLiftSuccess = 0.04;               // cube centre above the table top
   static constexpr double kStartHeight = 0.2;                // TCP above the table at the start
 
-  explicit Lift(const sdk::Context& ctx);
-  ~Lift() override;
+  explicit Lift(const sdk::Context& ctx) : ArmEnv(ctx, name, 42) {}
 
-  sdk::EnvSpec spec() const override;
-  void reset(uint64_t seed, std::span<float> obs) override;
-  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   // Scripted: above the cube with the jaw turned to its faces, open; descend; close; lift.
   void demo_act(std::span<float> act) override;
-  const void* extension(const char* id) const override { return scene_.get(id); }
   std::vector<uint8_t> save_state() const override;
   void load_state(std::span<const uint8_t> bytes) override;
 
-  // For tests: the scene after reset.
-  odekit::World& world() { return *world_; }
-  odekit::Arm& arm() { return *arm_; }
   const odekit::Box& cube() const { return cube_; }
   const odekit::Vec3& cube_half() const { return half_; }
-  const odekit::ArmTaskConfig& config() const { return config_; }
-  static const odekit::Workspace& workspace();
+  static const odekit::Workspace& lift_workspace();
 
  private:
+  void build(const odekit::panda::Joints& q) override;
+  void observe(std::span<float> obs) const override;
+  bool success() const override;
+  bool objects_finite() const override { return odekit::finite_state(cube_.body); }
+  const odekit::Workspace& workspace() const override { return lift_workspace(); }
   void build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_pos, double yaw);
-  void observe(std::span<float> obs) const;
-  void require_running(const char* what) const;
-  void scene(std::vector<siglab_scene_shape>& out) const;
 
-  sdk::Host host_;
-  odekit::ArmTaskConfig config_;
-  odekit::WorldParams world_params_;
-  sdk::Rng rng_;
-  std::unique_ptr<odekit::World> world_;
-  std::unique_ptr<odekit::Arm> arm_;
   odekit::Box cube_{};
   odekit::Vec3 half_{};  // cube half-sizes [m]
-  uint32_t steps_ = 0;
-  bool done_ = false;
-  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs

@@ -9,7 +9,8 @@ add_library(siglab_odekit STATIC
   panda.cpp
   arm_controller.cpp
   arm.cpp
-  arm_task.cpp)
+  arm_task.cpp
+  arm_env.cpp)
 target_include_directories(siglab_odekit PUBLIC ${PROJECT_SOURCE_DIR}/plugins/envs)
 target_link_libraries(siglab_odekit PUBLIC PkgConfig::ODE siglab::sdk Eigen3::Eigen)
 # Its code ends up inside plugin modules built with hidden visibility.

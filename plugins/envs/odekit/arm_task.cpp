@@ -47,9 +47,10 @@ void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws)
   arm.set_gripper(act[6]);
 }
 
-void run_arm_step(World& world, Arm& arm, int substeps, double dt) {
+void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep) {
   for (int k = 0; k < substeps; ++k) {
     arm.drive(dt);
+    if (before_substep) before_substep();
     world.step(dt);
   }
 }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <siglab/sdk/random.hpp>
 
+#include <functional>
 #include <span>
 
 namespace odekit {
@@ -55,8 +56,9 @@ struct Workspace {
 // Applies an action (7 values, already in [-1, 1]) to the arm's pose target and gripper command.
 void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws);
 
-// One control step: `substeps` physics steps of dt, the controller run before each.
-void run_arm_step(World& world, Arm& arm, int substeps, double dt);
+// One control step: `substeps` physics steps of dt, the controller run before each, and then
+// `before_substep` (task mechanisms that act every substep, such as a latch), if given.
+void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep = {});
 
 // A demonstrator's action: move the TCP toward `goal` (world) at up to `speed` action units per
 // axis, turn it toward `orientation`, gripper command `gripper`.

@@ -78,7 +78,7 @@ TEST_CASE("lift: the closed gripper holds the cube while lifting; the open one c
   const double offset = odekit::position(env.cube().body)[2] - arm.tcp().translation().z();
   const float up[7] = {0, 0, 0.2f, 0, 0, 0, 1};
   for (int t = 0; t < 10; ++t) {
-    odekit::apply_arm_action(arm, up, Lift::workspace());
+    odekit::apply_arm_action(arm, up, Lift::lift_workspace());
     odekit::run_arm_step(env.world(), arm, 10, 0.005);
   }
   const double z = odekit::position(env.cube().body)[2];
