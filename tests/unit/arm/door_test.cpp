@@ -1,0 +1,114 @@
+// Door: spec, observation layout, the latch (shut until the handle turns), determinism and bad input.
+#include "arm_harness.hpp"
+#include "door.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using siglab::envs::Door;
+using siglab::test::CEnv;
+
+namespace {
+const siglab_env_api* api() { return siglab::sdk::detail::env_table<Door>(); }
+siglab::sdk::Context default_context() {
+  static siglab_create_args args{};
+  args.struct_size = sizeof args;
+  return siglab::sdk::Context(args);
+}
+}  // namespace
+
+TEST_CASE("door spec", "[arm][door]") {
+  CEnv env(api());
+  REQUIRE(env.ok());
+  const siglab_env_spec& s = env.spec();
+  CHECK(s.obs_dim == 46);
+  CHECK(s.act_dim == 7);
+  CHECK(s.horizon == 50);
+  REQUIRE(s.reward_level_count == 2);
+  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
+  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
+  CHECK(s.has_demonstrator == 1);
+  CHECK(s.control_dt == Approx(0.05));
+}
+
+TEST_CASE("door reset: closed and latched, obs in the spec's order", "[arm][door]") {
+  Door env{default_context()};
+  std::vector<float> obs(46);
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    env.reset(seed, obs);
+    CHECK(env.latched());
+    CHECK(obs[12] == Approx(0).margin(1e-9));
+    CHECK(obs[13] == Approx(0).margin(1e-9));
+    for (int i = 0; i < 3; ++i) {
+      CHECK(obs[6 + i] == Approx(obs[i] - obs[14 + 21 + i]).margin(1e-6));
+      CHECK(obs[9 + i] == Approx(obs[3 + i] - obs[14 + 21 + i]).margin(1e-6));
+    }
+    CHECK(std::hypot(obs[35], obs[36]) < 0.05);  // TCP over the centre
+  }
+}
+
+namespace {
+// Runs the demonstrator until it holds the lever (or `limit` steps); true if it got there.
+bool grasp_lever(Door& env, std::vector<float>& obs, std::vector<float>& act, int limit) {
+  for (int t = 0; t < limit; ++t) {
+    env.demo_act(act);
+    env.step(act, obs);
+    if (env.arm().jaw_width() < Door::kLeverThick + 0.004 &&
+        (env.arm().tcp().translation() - env.grasp_point()).norm() < 0.02)
+      return true;
+  }
+  return false;
+}
+}  // namespace
+
+TEST_CASE("door: latched, pulling on the handle does not open it; turned, it opens", "[arm][door][physics]") {
+  Door env{default_context()};
+  std::vector<float> obs(46), act(7);
+  env.reset(3, obs);
+  REQUIRE(grasp_lever(env, obs, act, 30));
+  // Pull straight toward the arm (-y) for 8 steps without turning the handle.
+  const float pull[7] = {0, -1, 0, 0, 0, 0, 1};
+  for (int t = 0; t < 8; ++t) {
+    const auto r = env.step(pull, obs);
+    REQUIRE(!r.success);
+  }
+  CHECK(env.hinge_angle() < 0.01);
+  CHECK(env.latched());
+
+  // The demonstrator turns the handle first: the latch lets go and the door swings open.
+  env.reset(3, obs);
+  siglab::sdk::StepResult r;
+  double handle_when_opening = 0;
+  for (int t = 0; t < 50 && !r.terminated; ++t) {
+    env.demo_act(act);
+    r = env.step(act, obs);
+    if (handle_when_opening == 0 && env.hinge_angle() > 0.02) handle_when_opening = env.handle_angle();
+  }
+  CHECK(r.success);
+  CHECK(handle_when_opening >= Door::kUnlatch);
+}
+
+TEST_CASE("door golden trajectory", "[arm][door][determinism]") {
+  CEnv env(api());
+  CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0xd1a78825c211d36bull);
+}
+
+TEST_CASE("door: two instances stepped alternately each match one stepped alone", "[arm][door][determinism]") {
+  CEnv x(api()), y(api()), lone(api());
+  CHECK(siglab::test::interleaved_hash(x, y, 31, 40) == siglab::test::interleaved_hash(lone, lone, 31, 40));
+}
+
+TEST_CASE("door: bad actions are refused and the env keeps working", "[arm][door][errors]") {
+  CEnv env(api());
+  REQUIRE(env.reset(4) == SIGLAB_OK);
+  CHECK(env.step(env.act.data(), 8) == SIGLAB_E_INVALID_ARGUMENT);
+  std::vector<float> bad(7, 0.0f);
+  bad[6] = -INFINITY;
+  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
+  bad[6] = std::nanf("");
+  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
+  std::fill(env.act.begin(), env.act.end(), 0.0f);
+  CHECK(env.step() == SIGLAB_OK);
+  CHECK(std::isfinite(env.obs[0]));
+}
