@@ -1,3 +1,4 @@
 # Env step throughput (random or scripted actions), one core, through the C table.
 add_executable(siglab_bench_envs env_steps.cpp)
-target_link_libraries(siglab_bench_envs PRIVATE siglab_navigation_core siglab_extraction_core siglab_push_core)
+target_link_libraries(siglab_bench_envs PRIVATE siglab_navigation_core siglab_extraction_core siglab_push_core
+  siglab_lift_core siglab_door_core)

@@ -3,8 +3,10 @@
 // the time. Prints one line per task: steps per second of wall time and of the thread's CPU time.
 // Pin it to one core for figures: taskset -c 0 build/bin/siglab_bench_envs
 //
-//   siglab_bench_envs [--steps N] [--policy random|demo] [--config JSON] [task ...]   (tasks: navigation extraction push)
+//   siglab_bench_envs [--steps N] [--policy random|demo] [--config JSON] [task ...]   (tasks: navigation extraction push lift door)
+#include "door.hpp"
 #include "extraction.hpp"
+#include "lift.hpp"
 #include "navigation.hpp"
 #include "push.hpp"
 
@@ -91,13 +93,15 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--policy") && i + 1 < argc) demo = !std::strcmp(argv[++i], "demo");
     else tasks.emplace_back(argv[i]);
   }
-  if (tasks.empty()) tasks = {"navigation", "extraction", "push"};
+  if (tasks.empty()) tasks = {"navigation", "extraction", "push", "lift", "door"};
   for (const std::string& t : tasks) {
     const siglab_env_api* api = nullptr;
     uint64_t n = steps;
     if (t == "navigation") api = siglab::sdk::detail::env_table<siglab::envs::Navigation>(), n = n ? n : 2000000;
     else if (t == "extraction") api = siglab::sdk::detail::env_table<siglab::envs::Extraction>(), n = n ? n : 20000;
     else if (t == "push") api = siglab::sdk::detail::env_table<siglab::envs::Push>(), n = n ? n : 20000;
+    else if (t == "lift") api = siglab::sdk::detail::env_table<siglab::envs::Lift>(), n = n ? n : 10000;
+    else if (t == "door") api = siglab::sdk::detail::env_table<siglab::envs::Door>(), n = n ? n : 10000;
     else {
       std::fprintf(stderr, "unknown task %s\n", t.c_str());
       return 2;
