@@ -16,23 +16,6 @@ constexpr double kGraspAt = 0.075, kHover = 0.06, kAlignTol = 0.008, kTurnTol = 
 constexpr double kTurnStep = 0.25, kTurnTo = 0.6, kPullStep = 0.15, kOpenCommand = 0.0;
 constexpr double kClosedBelow = 0.02;  // hinge angle under which the latch can hold [rad]
 
-Eigen::Isometry3d pose(dBodyID b) {
-  const dReal* p = dBodyGetPosition(b);
-  const dReal* q = dBodyGetQuaternion(b);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(p[0], p[1], p[2]));
-  t.rotate(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
-  return t;
-}
-
-void place_body(dBodyID b, const Eigen::Isometry3d& t) {
-  const Eigen::Vector3d p = t.translation();
-  const Eigen::Quaterniond q(t.linear());
-  dBodySetPosition(b, p.x(), p.y(), p.z());
-  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-  dBodySetQuaternion(b, dq);
-}
-
 dGeomID add_part(odekit::World& world, dBodyID b, const odekit::Vec3& size, const Eigen::Vector3d& offset,
                  int32_t role) {
   dGeomID g = dCreateBox(world.space(), size[0], size[1], size[2]);
@@ -65,7 +48,7 @@ void Door::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& offse
   dMass m;
   dMassSetBoxTotal(&m, kDoorMass, kWidth, kThick, kHeight);
   dBodySetMass(door_, &m);
-  place_body(door_, d * Eigen::Translation3d(panel));
+  odekit::set_body_pose(door_, d * Eigen::Translation3d(panel));
   add_part(*world_, door_, {kWidth, kThick, kHeight}, Eigen::Vector3d::Zero(), SIGLAB_SCENE_ROLE_OBJECT);
   const double bracket_front = kLeverY + kLeverThick / 2, bracket_back = -kThick / 2;
   const double bracket_bottom = kPanelTop - 0.03, bracket_top = 0.01;
@@ -77,7 +60,7 @@ void Door::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& offse
   dMassSetBoxTotal(&m, kHandleMass, kLever, kLeverThick, kLeverThick);
   dBodySetMass(handle_, &m);
   const Eigen::Isometry3d pivot = d * Eigen::Translation3d(kPivotX, kLeverY, 0);
-  place_body(handle_, pivot);
+  odekit::set_body_pose(handle_, pivot);
   lever_ = add_part(*world_, handle_, {kLever, kLeverThick, kLeverThick}, Eigen::Vector3d(kLever / 2, 0, 0),
                     SIGLAB_SCENE_ROLE_TARGET);
   // Hinges: the door on the world (opening toward the arm about +z), the handle on the door
@@ -118,7 +101,7 @@ void Door::before_substep() {
 bool Door::objects_finite() const { return odekit::finite_state(door_) && odekit::finite_state(handle_); }
 
 Eigen::Vector3d Door::grasp_point() const {
-  return pose(handle_) * Eigen::Vector3d(kGraspAt, 0, 0);
+  return odekit::body_pose(handle_) * Eigen::Vector3d(kGraspAt, 0, 0);
 }
 
 Eigen::Quaterniond Door::grip_orientation(double theta, double phi) const {
@@ -145,7 +128,7 @@ void Door::demo_act(std::span<float> act) {
   } else if (held) {
     // Turn: the grasp point a little further down its circle about the pivot.
     const double next = std::min(phi + kTurnStep, kTurnTo);
-    const Eigen::Isometry3d h = pose(handle_);
+    const Eigen::Isometry3d h = odekit::body_pose(handle_);
     const Eigen::AngleAxisd down(next - phi, h.linear().col(1));
     odekit::act_toward(*arm_, h.translation() + down * (g - h.translation()), grip_orientation(theta, next), 1.0, act);
   } else if (off.norm() < kReachTol && turn < kTurnTol) {

@@ -17,3 +17,9 @@ target_link_libraries(siglab_odekit PUBLIC PkgConfig::ODE siglab::sdk Eigen3::Ei
 set_target_properties(siglab_odekit PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
+# GCC 12 reports a false -Wmaybe-uninitialized inside its own avx512fintrin.h (_mm512_undefined_pd,
+# GCC bug 105593, fixed in 13) wherever Eigen's 8-double packets get inlined, as in the arm's
+# fixed-size 6x7 and 6x6 algebra under -march=native. Public: code including the arm headers
+# instantiates the same templates.
+target_compile_options(siglab_odekit PUBLIC
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)

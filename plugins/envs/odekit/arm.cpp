@@ -13,21 +13,11 @@ constexpr Vec3 kHandBox{0.06, 0.2, 0.06};  // hand housing, hand frame [m]
 constexpr double kHandBoxZ = 0.035;        // its centre along the hand's z
 constexpr double kLinkThickness = 0.08;    // drawn link boxes [m]
 
-void set_pose(dBodyID b, const Eigen::Isometry3d& t) {
-  const Eigen::Vector3d p = t.translation();
-  const Eigen::Quaterniond q(t.linear());
-  dBodySetPosition(b, p.x(), p.y(), p.z());
-  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-  dBodySetQuaternion(b, dq);
-  dBodySetLinearVel(b, 0, 0, 0);
-  dBodySetAngularVel(b, 0, 0, 0);
-}
-
 void set_geom_offset(dGeomID g, const Eigen::Isometry3d& t) {
   const Eigen::Vector3d p = t.translation();
   const Eigen::Quaterniond q(t.linear());
-  dGeomSetOffsetPosition(g, p.x(), p.y(), p.z());
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dGeomSetOffsetPosition(g, p.x(), p.y(), p.z());
   dGeomSetOffsetQuaternion(g, dq);
 }
 
@@ -56,6 +46,25 @@ Eigen::Isometry3d pad_in_hand(int i, double opening, double thickness) {
 
 }  // namespace
 
+Eigen::Isometry3d body_pose(dBodyID body) {
+  const dReal* p = dBodyGetPosition(body);
+  const dReal* q = dBodyGetQuaternion(body);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(p[0], p[1], p[2]));
+  t.rotate(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
+  return t;
+}
+
+void set_body_pose(dBodyID body, const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Quaterniond q(pose.linear());
+  dBodySetPosition(body, p.x(), p.y(), p.z());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(body, dq);
+  dBodySetLinearVel(body, 0, 0, 0);
+  dBodySetAngularVel(body, 0, 0, 0);
+}
+
 Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double opening) : params_(params) {
   for (int i = 0; i < panda::kDof; ++i) rest_[i] = panda::kStart[i];
   // The hinges are built at mid-range, where they read 0: every joint then reads within
@@ -71,7 +80,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
     dBodySetMass(b, &m);
     dBodySetGravityMode(b, 0);
     const Eigen::Isometry3d t = base * f[i];
-    set_pose(b, t);
+    set_body_pose(b, t);
     dJointID h = dJointCreateHinge(world.id(), nullptr);
     dJointAttach(h, b, i ? links_[i - 1] : nullptr);
     const Eigen::Vector3d o = t.translation(), z = t.linear().col(2);
@@ -105,7 +114,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
     dMass m;
     dMassSetBoxTotal(&m, params.finger_mass, ps[0], ps[1], ps[2]);
     dBodySetMass(b, &m);
-    set_pose(b, base * f[7] * pad_in_hand(i, 0.0, ps[1]));
+    set_body_pose(b, base * f[7] * pad_in_hand(i, 0.0, ps[1]));
     dGeomID g = dCreateBox(world.space(), ps[0], ps[1], ps[2]);
     dGeomSetBody(g, b);
     world.register_geom(g, kGripper, kObject, params.mu);
@@ -125,8 +134,8 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
 void Arm::place(const panda::Joints& q, double opening) {
   const Eigen::Translation3d base(params_.base[0], params_.base[1], params_.base[2]);
   const panda::Frames f = panda::forward(q);
-  for (int i = 0; i < panda::kDof; ++i) set_pose(links_[i], base * f[i]);
-  for (int i = 0; i < 2; ++i) set_pose(fingers_[i], base * f[7] * pad_in_hand(i, opening, params_.pad_size[1]));
+  for (int i = 0; i < panda::kDof; ++i) set_body_pose(links_[i], base * f[i]);
+  for (int i = 0; i < 2; ++i) set_body_pose(fingers_[i], base * f[7] * pad_in_hand(i, opening, params_.pad_size[1]));
   finger_target_ = opening;
   target_ = base * f[8];
 }

@@ -20,6 +20,10 @@
 
 namespace odekit {
 
+// A body's pose as an Eigen transform, and setting one (at rest: velocities zeroed).
+Eigen::Isometry3d body_pose(dBodyID body);
+void set_body_pose(dBodyID body, const Eigen::Isometry3d& pose);
+
 struct ArmParams {
   Vec3 base{0, 0, 0};            // base frame origin, world frame [m]
   double link_mass = 1.0;        // each link [kg] (with link gravity off it only sets inertia)

@@ -5,6 +5,13 @@
 
 namespace siglab::test {
 
+// A context with no config (every default) and no host, for task classes built directly.
+inline sdk::Context default_context() {
+  static siglab_create_args args{};
+  args.struct_size = sizeof args;
+  return sdk::Context(args);
+}
+
 // Hash of the first env's observations over `steps` seeded random steps from reset(seed), with a
 // second env stepped (on its own seed) between each of them. Pass the same env twice to step it
 // alone. Stops early when the first env's episode ends.
@@ -23,6 +30,33 @@ inline uint64_t interleaved_hash(CEnv& env, CEnv& other, uint64_t seed, int step
     }
   }
   return h;
+}
+
+}  // namespace siglab::test
+
+namespace siglab::test {
+
+// Steps a task 10 seeded random steps, saves it, loads the checkpoint into a fresh instance and
+// steps both 10 more with the same actions: true if their observations agree bit for bit.
+template <class Task>
+bool checkpoint_round_trip(uint64_t seed) {
+  Task a{default_context()}, b{default_context()};
+  const uint32_t obs_dim = a.spec().obs_dim;
+  std::vector<float> oa(obs_dim), ob(obs_dim), act(7);
+  sdk::Rng rng(seed);
+  a.reset(seed, oa);
+  for (int t = 0; t < 10; ++t) {
+    for (float& x : act) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    a.step(act, oa);
+  }
+  b.load_state(a.save_state());
+  for (int t = 0; t < 10; ++t) {
+    for (float& x : act) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    a.step(act, oa);
+    b.step(act, ob);
+    if (std::memcmp(oa.data(), ob.data(), obs_dim * sizeof(float)) != 0) return false;
+  }
+  return true;
 }
 
 }  // namespace siglab::test

@@ -9,13 +9,10 @@
 using siglab::envs::Door;
 using siglab::test::CEnv;
 
+using siglab::test::default_context;
+
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Door>(); }
-siglab::sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return siglab::sdk::Context(args);
-}
 }  // namespace
 
 TEST_CASE("door spec", "[arm][door]") {
@@ -111,4 +108,8 @@ TEST_CASE("door: bad actions are refused and the env keeps working", "[arm][door
   std::fill(env.act.begin(), env.act.end(), 0.0f);
   CHECK(env.step() == SIGLAB_OK);
   CHECK(std::isfinite(env.obs[0]));
+}
+
+TEST_CASE("door: a loaded checkpoint continues bit for bit", "[arm][door][state]") {
+  CHECK(siglab::test::checkpoint_round_trip<Door>(12));
 }

@@ -10,13 +10,10 @@
 using siglab::envs::Lift;
 using siglab::test::CEnv;
 
+using siglab::test::default_context;
+
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Lift>(); }
-siglab::sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return siglab::sdk::Context(args);
-}
 }  // namespace
 
 TEST_CASE("lift spec", "[arm][lift]") {
@@ -120,4 +117,8 @@ TEST_CASE("lift: bad actions are refused and the env keeps working", "[arm][lift
   std::fill(env.act.begin(), env.act.end(), 0.0f);
   CHECK(env.step() == SIGLAB_OK);
   CHECK(std::isfinite(env.obs[0]));
+}
+
+TEST_CASE("lift: a loaded checkpoint continues bit for bit", "[arm][lift][state]") {
+  CHECK(siglab::test::checkpoint_round_trip<Lift>(12));
 }
