@@ -2,7 +2,7 @@
 # The env harness is shared with the ODE tasks' tests.
 set(ARM_TASKS siglab_lift_core siglab_door_core)
 siglab_add_test(siglab_arm_test
-  SOURCES panda_test.cpp arm_test.cpp lift_test.cpp door_test.cpp
+  SOURCES panda_test.cpp arm_test.cpp arm_env_test.cpp lift_test.cpp door_test.cpp
   LINK siglab_odekit ${ARM_TASKS}
   LABELS unit)
 target_include_directories(siglab_arm_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ode)

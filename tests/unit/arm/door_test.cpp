@@ -1,4 +1,4 @@
-// Door: spec, observation layout, the latch (shut until the handle turns), determinism and bad input.
+// Door: reset and observation layout, the latch (shut until the handle turns), the golden trajectory.
 #include "arm_harness.hpp"
 #include "door.hpp"
 
@@ -14,20 +14,6 @@ using siglab::test::default_context;
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Door>(); }
 }  // namespace
-
-TEST_CASE("door spec", "[arm][door]") {
-  CEnv env(api());
-  REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == 46);
-  CHECK(s.act_dim == 7);
-  CHECK(s.horizon == 50);
-  REQUIRE(s.reward_level_count == 2);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(s.has_demonstrator == 1);
-  CHECK(s.control_dt == Approx(0.05));
-}
 
 TEST_CASE("door reset: closed and latched, obs in the spec's order", "[arm][door]") {
   Door env{default_context()};
@@ -89,27 +75,4 @@ TEST_CASE("door: latched, pulling on the handle does not open it; turned, it ope
 TEST_CASE("door golden trajectory", "[arm][door][determinism]") {
   CEnv env(api());
   CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0xd1a78825c211d36bull);
-}
-
-TEST_CASE("door: two instances stepped alternately each match one stepped alone", "[arm][door][determinism]") {
-  CEnv x(api()), y(api()), lone(api());
-  CHECK(siglab::test::interleaved_hash(x, y, 31, 40) == siglab::test::interleaved_hash(lone, lone, 31, 40));
-}
-
-TEST_CASE("door: bad actions are refused and the env keeps working", "[arm][door][errors]") {
-  CEnv env(api());
-  REQUIRE(env.reset(4) == SIGLAB_OK);
-  CHECK(env.step(env.act.data(), 8) == SIGLAB_E_INVALID_ARGUMENT);
-  std::vector<float> bad(7, 0.0f);
-  bad[6] = -INFINITY;
-  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
-  bad[6] = std::nanf("");
-  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
-  std::fill(env.act.begin(), env.act.end(), 0.0f);
-  CHECK(env.step() == SIGLAB_OK);
-  CHECK(std::isfinite(env.obs[0]));
-}
-
-TEST_CASE("door: a loaded checkpoint continues bit for bit", "[arm][door][state]") {
-  CHECK(siglab::test::checkpoint_round_trip<Door>(12));
 }

@@ -1,5 +1,5 @@
-// Lift: spec, observation layout, physics (a held cube rises, an open jaw cannot lift it),
-// determinism and bad input.
+// Lift: reset and observation layout, physics (a held cube rises, an open jaw cannot lift it) and
+// the golden trajectory (what it shares with Door is in arm_env_test.cpp).
 #include "arm_harness.hpp"
 #include "lift.hpp"
 
@@ -15,25 +15,6 @@ using siglab::test::default_context;
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Lift>(); }
 }  // namespace
-
-TEST_CASE("lift spec", "[arm][lift]") {
-  CEnv env(api());
-  REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == 42);
-  CHECK(s.act_dim == 7);
-  CHECK(s.horizon == 50);
-  for (uint32_t i = 0; i < 7; ++i) {
-    CHECK(s.act_low[i] == -1.0f);
-    CHECK(s.act_high[i] == 1.0f);
-  }
-  REQUIRE(s.reward_level_count == 2);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(s.has_demonstrator == 1);
-  CHECK(s.control_dt == Approx(0.05));
-}
 
 TEST_CASE("lift reset: cube on the table near its centre, TCP above it, obs in the spec's order", "[arm][lift]") {
   Lift env{default_context()};
@@ -98,27 +79,4 @@ TEST_CASE("lift golden trajectory", "[arm][lift][determinism]") {
   // Changes only on purpose (new dynamics, geometry or RNG use); same build, same machine kind.
   CEnv env(api());
   CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0xead90b6271eb84d1ull);
-}
-
-TEST_CASE("lift: two instances stepped alternately each match one stepped alone", "[arm][lift][determinism]") {
-  CEnv x(api()), y(api()), lone(api());
-  CHECK(siglab::test::interleaved_hash(x, y, 31, 40) == siglab::test::interleaved_hash(lone, lone, 31, 40));
-}
-
-TEST_CASE("lift: bad actions are refused and the env keeps working", "[arm][lift][errors]") {
-  CEnv env(api());
-  REQUIRE(env.reset(4) == SIGLAB_OK);
-  CHECK(env.step(env.act.data(), 6) == SIGLAB_E_INVALID_ARGUMENT);
-  std::vector<float> bad(7, 0.0f);
-  bad[2] = std::nanf("");
-  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
-  bad[2] = INFINITY;
-  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
-  std::fill(env.act.begin(), env.act.end(), 0.0f);
-  CHECK(env.step() == SIGLAB_OK);
-  CHECK(std::isfinite(env.obs[0]));
-}
-
-TEST_CASE("lift: a loaded checkpoint continues bit for bit", "[arm][lift][state]") {
-  CHECK(siglab::test::checkpoint_round_trip<Lift>(12));
 }

@@ -1,0 +1,79 @@
+// What Lift and Door share through odekit::ArmEnv: the spec, refusing bad actions, independent
+// instances and exact checkpoints.
+#include "arm_harness.hpp"
+#include "door.hpp"
+#include "lift.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using siglab::envs::Door;
+using siglab::envs::Lift;
+using siglab::test::CEnv;
+
+namespace {
+template <class T>
+const siglab_env_api* api() {
+  return siglab::sdk::detail::env_table<T>();
+}
+template <class T>
+constexpr uint32_t kObsDim = std::is_same_v<T, Lift> ? 42 : 46;
+}  // namespace
+
+TEMPLATE_TEST_CASE("arm task spec: obs 42 / 46, act 7 in [-1, 1], horizon 50, rewards {-1, 0}", "[arm][spec]", Lift,
+                   Door) {
+  CEnv env(api<TestType>());
+  REQUIRE(env.ok());
+  const siglab_env_spec& s = env.spec();
+  CHECK(s.obs_dim == kObsDim<TestType>);
+  CHECK(s.act_dim == 7);
+  CHECK(s.horizon == 50);
+  for (uint32_t i = 0; i < 7; ++i) {
+    CHECK(s.act_low[i] == -1.0f);
+    CHECK(s.act_high[i] == 1.0f);
+  }
+  REQUIRE(s.reward_level_count == 2);
+  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
+  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
+  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 2) == std::vector<uint8_t>{0, 1});
+  CHECK(s.has_demonstrator == 1);
+  CHECK(s.control_dt == Approx(0.05));
+}
+
+TEMPLATE_TEST_CASE("arm task: a bad config is refused", "[arm][errors]", Lift, Door) {
+  CHECK(CEnv(api<TestType>(), R"({"substeps": 0})").create_status() == SIGLAB_E_BAD_CONFIG);
+  CHECK(CEnv(api<TestType>(), R"({"physics_dt": "fast"})").create_status() == SIGLAB_E_BAD_CONFIG);
+}
+
+TEMPLATE_TEST_CASE("arm task: bad actions are refused and the env keeps working", "[arm][errors]", Lift, Door) {
+  CEnv env(api<TestType>());
+  REQUIRE(env.reset(4) == SIGLAB_OK);
+  CHECK(env.step(env.act.data(), 6) == SIGLAB_E_INVALID_ARGUMENT);
+  CHECK(env.step(env.act.data(), 8) == SIGLAB_E_INVALID_ARGUMENT);
+  std::vector<float> bad(7, 0.0f);
+  bad[2] = std::nanf("");
+  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
+  bad[2] = 0.0f;
+  bad[6] = -INFINITY;
+  CHECK(env.step(bad.data(), 7) == SIGLAB_E_INVALID_ARGUMENT);
+  std::fill(env.act.begin(), env.act.end(), 0.0f);
+  CHECK(env.step() == SIGLAB_OK);
+  for (float v : env.obs) CHECK(std::isfinite(v));
+}
+
+TEMPLATE_TEST_CASE("arm task: a step before reset is refused", "[arm][errors]", Lift, Door) {
+  CEnv env(api<TestType>());
+  CHECK(env.step() == SIGLAB_E_BAD_STATE);
+  CHECK(env.demo() == SIGLAB_E_BAD_STATE);
+}
+
+TEMPLATE_TEST_CASE("arm task: two instances stepped alternately each match one stepped alone", "[arm][determinism]",
+                   Lift, Door) {
+  CEnv x(api<TestType>()), y(api<TestType>()), lone(api<TestType>());
+  CHECK(siglab::test::interleaved_hash(x, y, 31, 40) == siglab::test::interleaved_hash(lone, lone, 31, 40));
+}
+
+TEMPLATE_TEST_CASE("arm task: a loaded checkpoint continues bit for bit", "[arm][state]", Lift, Door) {
+  CHECK(siglab::test::checkpoint_round_trip<TestType>(12));
+}
