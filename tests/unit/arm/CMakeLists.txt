@@ -3,7 +3,7 @@
 set(ARM_TASKS siglab_lift_core siglab_door_core)
 siglab_add_test(siglab_arm_test
   SOURCES panda_test.cpp arm_test.cpp arm_env_test.cpp lift_test.cpp door_test.cpp
-  LINK siglab_odekit ${ARM_TASKS}
+  LINK siglab_odekit ${ARM_TASKS} Threads::Threads
   LABELS unit)
 target_include_directories(siglab_arm_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ode)
 # Seeded success-rate checks: 50 episodes per task and policy.

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <thread>
 
 using siglab::envs::Door;
 using siglab::envs::Lift;
@@ -76,4 +77,20 @@ TEMPLATE_TEST_CASE("arm task: two instances stepped alternately each match one s
 
 TEMPLATE_TEST_CASE("arm task: a loaded checkpoint continues bit for bit", "[arm][state]", Lift, Door) {
   CHECK(siglab::test::checkpoint_round_trip<TestType>(12));
+}
+
+TEMPLATE_TEST_CASE("arm task: instances in two threads give the serial trajectories", "[arm][determinism][threads]",
+                   Lift, Door) {
+  CEnv serial(api<TestType>());
+  const uint64_t want = siglab::test::trajectory_hash(serial, 77, 60);
+  uint64_t got[2] = {0, 0};
+  std::thread workers[2];
+  for (int i = 0; i < 2; ++i)
+    workers[i] = std::thread([&got, i] {
+      CEnv env(api<TestType>());
+      got[i] = siglab::test::trajectory_hash(env, 77, 60);
+    });
+  for (auto& w : workers) w.join();
+  CHECK(got[0] == want);
+  CHECK(got[1] == want);
 }
