@@ -1,1 +1,26 @@
-# See DESIGN; nn core lands here (siglab_nn).
+# siglab_nn: the float32 network toolkit plugins link (Eigen MLP, Adam, tanh-Gaussian head).
+add_library(siglab_nn STATIC
+  adam.cpp
+  dense.cpp
+  init.cpp
+  mlp.cpp
+  param_ops.cpp
+  q_function.cpp
+  tanh_gaussian.cpp)
+add_library(siglab::nn ALIAS siglab_nn)
+# Headers are included as "nn/xxx.hpp" (and the header-only "rl/targets.hpp").
+target_include_directories(siglab_nn PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(siglab_nn PUBLIC Eigen3::Eigen siglab::sdk)
+# GCC 12's AVX-512 intrinsics headers initialise "undefined" vectors as `__m512 __Y = __Y;`, which
+# -Wmaybe-uninitialized reports in every Eigen kernel inlined into our code (GCC bug 105593, fixed
+# in GCC 13). PUBLIC: every target that instantiates Eigen expressions from these headers gets it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(siglab_nn PUBLIC -Wno-maybe-uninitialized)
+endif()
+# Eigen's GEMM packs its operands into blocks it allocates per product: on the heap when they exceed
+# EIGEN_STACK_ALLOCATION_LIMIT (128 KiB by default), which a 256x256x256 product does (2 mallocs
+# per GEMM, ~40 per SAC update). Raised so the blocks (at most ~1 MiB together, bounded by the
+# cache-sized blocking) live on the stack: updates then make no allocation at all (alloc_test.cpp).
+# Threads running updates need a stack of a few MiB (the Linux default is 8 MiB). PUBLIC, because
+# every translation unit that instantiates these products must agree on it (one definition rule).
+target_compile_definitions(siglab_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=2097152)
