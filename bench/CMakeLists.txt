@@ -1,5 +1,5 @@
 # Benchmark programs: they print figures; nothing here asserts on time.
-foreach(dir nn algorithms envs db)
+foreach(dir nn algorithms envs db sig)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

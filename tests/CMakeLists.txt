@@ -28,7 +28,7 @@ endfunction()
 
 # Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
 add_subdirectory(fixtures)
-foreach(area unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode plugins e2e)
+foreach(area unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/sig plugins e2e e2e/sig)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -22,6 +22,7 @@ SsgOptions ssg_options(const SigConfig& c) {
   o.rim_lr = c.rim_lr;
   o.use_avm = c.use_avm;
   o.std_floor = c.std_floor;
+  o.standardize_delta = c.standardize_delta;
   return o;
 }
 

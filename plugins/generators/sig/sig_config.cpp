@@ -17,6 +17,7 @@ const char* const kSigConfigSchema = R"json({
     "rim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of RIM h(s')"},
     "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "real transitions per SSG update (one update per timestep)"},
     "use_avm": {"type": "boolean", "default": true, "description": "false: the w/o AVM ablation (L_SA = L_S)"},
+    "standardize_delta": {"type": "boolean", "default": true, "description": "SIM's net predicts s' - s in units of its running mean/std (a fixed affine map inside f; the losses are unchanged)"},
     "std_floor": {"type": "number", "default": 0.001, "minimum": 0, "description": "smallest std the running input standardiser divides by"},
     "eps0": {"type": "number", "default": 0.01, "minimum": 0, "description": "reward filter half-width around each reward level (eq. 8)"},
     "uncertain": {"type": "string", "enum": ["discard", "truncate"], "default": "discard", "description": "an uncertain reward drops the whole imagined trajectory (paper) or keeps the steps before it"},
@@ -51,7 +52,7 @@ T read(const nlohmann::json& j, const char* key, T fallback) {
 SigConfig SigConfig::from_json(const nlohmann::json& j) {
   if (!j.is_object()) bad_config("not an object");
   static const std::set<std::string> known = {
-      "hidden", "sim_lr", "avm_lr", "rim_lr", "batch_size", "use_avm", "std_floor", "eps0", "uncertain",
+      "hidden", "sim_lr", "avm_lr", "rim_lr", "batch_size", "use_avm", "std_floor", "standardize_delta", "eps0", "uncertain",
       "r_max", "eps", "tau", "k_consecutive", "loss_window", "horizon", "imagine_batch"};
   for (const auto& [key, value] : j.items())
     if (!known.count(key)) bad_config("unknown key \"" + key + "\"");
@@ -66,6 +67,7 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   c.batch_size = read(j, "batch_size", c.batch_size);
   c.use_avm = read(j, "use_avm", c.use_avm);
   c.std_floor = read(j, "std_floor", c.std_floor);
+  c.standardize_delta = read(j, "standardize_delta", c.standardize_delta);
   c.eps0 = read(j, "eps0", c.eps0);
   const std::string u = read<std::string>(j, "uncertain", "discard");
   if (u == "discard") c.uncertain = UncertainPolicy::discard;

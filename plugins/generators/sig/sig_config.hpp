@@ -23,6 +23,7 @@ struct SigConfig {
   uint32_t batch_size = 256;  // real transitions per SSG update, one update per timestep
   bool use_avm = true;        // false: the "w/o AVM" ablation, L_SA = L_S
   float std_floor = 1e-3f;    // smallest std the input standardiser divides by
+  bool standardize_delta = true;  // SIM's output in units of the running std of s' - s (ssg.hpp)
 
   // Reward filter (eq. 8) over the task's reward levels.
   float eps0 = 0.01f;

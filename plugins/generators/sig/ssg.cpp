@@ -21,7 +21,6 @@ nn::Mlp make_net(int in, const std::vector<int>& hidden, int out, nn::Activation
 
 // Column j of a workspace tensor.
 float* col(nn::Tensor& t, int j) { return t.data() + size_t(j) * t.ld(); }
-const float* col(const nn::Tensor& t, int j) { return t.data() + size_t(j) * t.ld(); }
 
 // ||x - y|| over dim values; the gradient direction (x - y)/||x - y|| scaled by `scale` into g
 // when g is given (0 at a zero residual, where the norm has no gradient).
@@ -43,7 +42,7 @@ double norm_and_grad(const float* x, const float* y, int dim, float* g, float sc
 
 Ssg::Ssg(const SsgOptions& options, int obs_dim, int act_dim, sdk::Rng& rng)
     : options_(options), obs_dim_(obs_dim), act_dim_(act_dim), obs_norm_(obs_dim, options.std_floor),
-      act_norm_(act_dim, options.std_floor) {
+      act_norm_(act_dim, options.std_floor), delta_norm_(obs_dim, options.std_floor) {
   if (obs_dim <= 0 || act_dim <= 0) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "sig: obs_dim and act_dim must be > 0");
   sim_ = make_net(obs_dim + act_dim, options.hidden, obs_dim, nn::Activation::identity, rng);
   avm_ = make_net(2 * obs_dim, options.hidden, act_dim, nn::Activation::tanh, rng);
@@ -61,8 +60,12 @@ void Ssg::forward_sim(const float* obs, const float* act, int n) {
   }
   const ConstMatMap delta = sim_.forward(sim_ws_, sim_in_.cmap());
   pred_.resize(obs_dim_, n);
-  // Residual form: s'_hat = s + net(.)
-  pred_.map() = nn::batch_view(obs, obs_dim_, n) + delta;
+  // Residual form: s'_hat = s + mean_d + scale_d * net(.)   (mean 0, scale 1 without the option)
+  for (int j = 0; j < n; ++j) {
+    const float* s = obs + size_t(j) * obs_dim_;
+    float* out = col(pred_, j);
+    for (int i = 0; i < obs_dim_; ++i) out[i] = s[i] + delta_norm_.mean(i) + delta_norm_.scale(i) * delta(i, j);
+  }
 }
 
 SsgLosses Ssg::compute(const float* obs, const float* act, const float* reward, const float* next_obs, int n,
@@ -103,8 +106,14 @@ SsgLosses Ssg::compute(const float* obs, const float* act, const float* reward, 
       }
     }
   }
-  // s'_hat = s + net(.): the gradient at the net's output is the gradient at s'_hat.
-  if (gradients) sim_.backward(sim_ws_, d_pred_.cmap(), nn::GradMode::overwrite, nullptr);
+  // s'_hat = s + mean_d + scale_d * net(.): the net's output gradient is scale_d times s'_hat's.
+  if (gradients) {
+    for (int j = 0; j < n; ++j) {
+      float* d = col(d_pred_, j);
+      for (int i = 0; i < obs_dim_; ++i) d[i] *= delta_norm_.scale(i);
+    }
+    sim_.backward(sim_ws_, d_pred_.cmap(), nn::GradMode::overwrite, nullptr);
+  }
 
   // RIM on the real next state: L_R = |r - h(s')|.
   rim_in_.resize(obs_dim_, n);
@@ -138,6 +147,11 @@ SsgLosses Ssg::update(const siglab_batch& b) {
   const int n = int(b.n);
   obs_norm_.observe(b.obs, n);
   act_norm_.observe(b.act, n);
+  if (options_.standardize_delta) {
+    deltas_.resize(size_t(n) * obs_dim_);
+    for (size_t k = 0; k < deltas_.size(); ++k) deltas_[k] = b.next_obs[k] - b.obs[k];
+    delta_norm_.observe(deltas_.data(), n);
+  }
   const SsgLosses L = losses(b.obs, b.act, b.reward, b.next_obs, n);
   if (!std::isfinite(L.l_ssg())) throw sdk::Error(SIGLAB_E_NUMERIC, "sig: SSG loss diverged (NaN/Inf)");
   sim_opt_.step(sim_.params(), sim_.grads());
@@ -162,6 +176,7 @@ void Ssg::predict_reward(const float* next_obs, int n, float* reward) {
 void Ssg::save(nn::ByteWriter& w) {
   obs_norm_.save(w);
   act_norm_.save(w);
+  delta_norm_.save(w);
   nn::save_params(w, sim_);
   nn::save_params(w, avm_);
   nn::save_params(w, rim_);
@@ -173,6 +188,7 @@ void Ssg::save(nn::ByteWriter& w) {
 void Ssg::load(nn::ByteReader& r) {
   obs_norm_.load(r);
   act_norm_.load(r);
+  delta_norm_.load(r);
   nn::load_params(r, sim_);
   nn::load_params(r, avm_);
   nn::load_params(r, rim_);

@@ -1,11 +1,16 @@
 // SSG, the self-validating sample generator (paper 4.1, spec/sig.md): three networks
-//   SIM f(s, a)  -> s'_hat = s + net_f(std(s), std(a))     (residual form)
+//   SIM f(s, a)  -> s'_hat = s + unstd_d(net_f(std(s), std(a)))   (residual form)
 //   AVM g(s, s') -> a_hat  = tanh(net_g(std(s), std(s')))  (squashed to the action bounds)
 //   RIM h(s')    -> r_hat  = net_h(std(s'))                (trained on (s_{t+1}, r_t))
 // and their losses on a batch of real transitions, per-sample Euclidean norms averaged:
 //   L_S = ||s' - f(s,a)||,  L_A = ||a - g(s, f(s,a))||,  L_R = |r - h(s')|,
 //   L_SA = L_S + L_A (L_S alone without AVM),  L_ssg = L_SA + L_R.
 // L_A's gradient flows into g and, through g's input s'_hat, into f: the closed loop.
+// std() standardises inputs with running statistics of the real data; unstd_d (option
+// standardize_delta, default on) maps SIM's output from units of the running std of s' - s back to
+// state units. It is a fixed per-dimension affine map inside f, so the losses are the paper's; it
+// keeps Adam's step noise on the output small next to the state change (Navigation moves 0.017
+// per step in observation units: without it L_S stalled at 0.025 in sim_learns_test).
 #pragma once
 
 #include "standardizer.hpp"
@@ -24,6 +29,7 @@ struct SsgOptions {
   float sim_lr = 3e-4f, avm_lr = 3e-4f, rim_lr = 3e-4f;
   bool use_avm = true;
   float std_floor = 1e-3f;
+  bool standardize_delta = true;
 };
 
 struct SsgLosses {
@@ -60,6 +66,7 @@ class Ssg {
   nn::Mlp& rim() { return rim_; }
   Standardizer& obs_norm() { return obs_norm_; }
   Standardizer& act_norm() { return act_norm_; }
+  Standardizer& delta_norm() { return delta_norm_; }  // of s' - s
 
   void save(nn::ByteWriter& w);
   void load(nn::ByteReader& r);
@@ -72,7 +79,7 @@ class Ssg {
 
   SsgOptions options_;
   int obs_dim_ = 0, act_dim_ = 0;
-  Standardizer obs_norm_, act_norm_;
+  Standardizer obs_norm_, act_norm_, delta_norm_;
   nn::Mlp sim_, avm_, rim_;
   nn::Adam sim_opt_, avm_opt_, rim_opt_;
 
@@ -82,6 +89,7 @@ class Ssg {
   nn::Tensor pred_;                       // (obs_dim x n) s'_hat
   nn::Tensor d_pred_, d_avm_in_;          // dL/ds'_hat, dL_A/d(AVM input)
   nn::Tensor d_act_, d_rew_;              // dL_A/da_hat, dL_R/dr_hat
+  std::vector<float> deltas_;             // (n x obs_dim) s' - s of the training batch
 };
 
 }  // namespace siglab::sig

@@ -1,0 +1,141 @@
+// SAC alone vs SAC + SIG: wall time per timestep of the learning work at Lift's dimensions (obs 42,
+// act 7, horizon 50), on synthetic transitions, without an environment (Lift is not built yet and
+// the env's cost is the same on both sides). Per timestep:
+//   SAC        one update on 256 transitions
+//   SAC + SIG  the same update + one SSG update on 256 real transitions
+//              + imagination: B trajectories of H steps every B timesteps (policy = the SAC actor,
+//                stochastic), its time divided by B
+// H = 50 is the longest imagination SII can ask for (H_sig = h_env at L_ssg = 0), H = 25 the
+// value at L_ssg = l0/2. Timings alternate SAC and SAC + SIG blocks to share the machine's state.
+//
+//   siglab_sig_bench [timesteps=300] [rounds=3]
+#include "imagination.hpp"
+#include "reward_filter.hpp"
+#include "sac.hpp"
+#include "ssg.hpp"
+
+#include <siglab/sdk/callbacks.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace siglab;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr int kObs = 42, kAct = 7;
+constexpr uint32_t kBatch = 256;
+
+struct Data {
+  std::vector<float> obs, act, rew, next, mask;
+  siglab_batch batch() const {
+    siglab_batch b{};
+    b.struct_size = sizeof b;
+    b.n = kBatch;
+    b.seq_len = 1;
+    b.obs_dim = kObs;
+    b.act_dim = kAct;
+    b.obs = obs.data();
+    b.act = act.data();
+    b.reward = rew.data();
+    b.next_obs = next.data();
+    b.mask = mask.data();
+    return b;
+  }
+};
+
+Data synthetic(sdk::Rng& rng) {
+  Data d;
+  for (uint32_t i = 0; i < kBatch * kObs; ++i) d.obs.push_back(float(rng.normal()));
+  for (uint32_t i = 0; i < kBatch * kAct; ++i) d.act.push_back(float(rng.uniform(-1, 1)));
+  for (uint32_t i = 0; i < kBatch; ++i) d.rew.push_back(rng.uniform() < 0.1 ? 0.0f : -1.0f);
+  for (uint32_t i = 0; i < kBatch * kObs; ++i) d.next.push_back(d.obs[i] + 0.05f * float(rng.normal()));
+  d.mask.assign(kBatch, 1.0f);
+  return d;
+}
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct SacPolicy {
+  algorithms::Sac* sac;
+  siglab_policy c_api() {
+    return {sizeof(siglab_policy), this,
+            [](void* c, const float* obs, uint32_t n, uint32_t, int32_t det, float* act, uint32_t) -> siglab_status {
+              static_cast<SacPolicy*>(c)->sac->act(obs, n, det != 0, act);
+              return SIGLAB_OK;
+            }};
+  }
+};
+
+struct CountingSink {
+  int64_t rows = 0;
+  siglab_transition_sink c_api() {
+    return {sizeof(siglab_transition_sink), this, [](void* c, const siglab_batch* t) -> siglab_status {
+              static_cast<CountingSink*>(c)->rows += t->n;
+              return SIGLAB_OK;
+            }};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int timesteps = argc > 1 ? std::atoi(argv[1]) : 300;
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
+  sdk::Rng rng(1);
+  const Data data = synthetic(rng);
+  const siglab_batch batch = data.batch();
+
+  algorithms::Sac sac(algorithms::SacConfig{}, kObs, kAct, 2);
+  sdk::Rng init(3);
+  sig::Ssg ssg(sig::SsgOptions{}, kObs, kAct, init);
+  // Lift's levels: -1 (not lifted), 0 (lifted, terminal). eps0 is widened so that the untrained
+  // RIM's predictions count as certain and every trajectory runs its full H steps (worst case).
+  const sig::RewardFilter filter({-1.0f, 0.0f}, {0, 1}, 1e9f);
+  sig::Imaginer imaginer(kObs, kAct, sig::UncertainPolicy::discard);
+  SacPolicy policy{&sac};
+  const siglab_policy p = policy.c_api();
+  CountingSink sink;
+  const siglab_transition_sink s = sink.c_api();
+
+  // Warm-up: workspaces sized, caches filled.
+  for (int i = 0; i < 20; ++i) {
+    sac.update(batch, nullptr, i);
+    ssg.update(batch);
+  }
+
+  std::printf("SAC vs SAC + SIG per timestep, obs %d, act %d, batch %u, nets 256x256 (SSG: three Linear layers)\n",
+              kObs, kAct, kBatch);
+  std::printf("%-6s %-4s %-4s %12s %12s %12s %12s %8s\n", "round", "H", "B", "sac_ms", "ssg_ms", "imagine_ms",
+              "sac+sig_ms", "ratio");
+  const uint32_t horizons[] = {50, 25};
+  const uint32_t batches[] = {1, 10, 50};
+  for (int r = 0; r < rounds; ++r) {
+    for (uint32_t h : horizons) {
+      for (uint32_t b : batches) {
+        auto t0 = Clock::now();
+        for (int t = 0; t < timesteps; ++t) sac.update(batch, nullptr, t);
+        const double sac_s = seconds(t0) / timesteps;
+        t0 = Clock::now();
+        for (int t = 0; t < timesteps; ++t) ssg.update(batch);
+        const double ssg_s = seconds(t0) / timesteps;
+        // Imagination: timesteps/B rounds of B trajectories (at least one round).
+        const int calls = std::max(1, timesteps / int(b));
+        t0 = Clock::now();
+        for (int c = 0; c < calls; ++c)
+          imaginer.run(ssg, filter, data.obs.data() + size_t(c % (kBatch / b)) * b * kObs, b, h, sdk::Policy(&p),
+                       sdk::TransitionSink(&s));
+        const double imagine_s = seconds(t0) / (double(calls) * b);
+        const double total = sac_s + ssg_s + imagine_s;
+        std::printf("%-6d %-4u %-4u %12.3f %12.3f %12.3f %12.3f %8.2f\n", r + 1, h, b, 1e3 * sac_s, 1e3 * ssg_s,
+                    1e3 * imagine_s, 1e3 * total, total / sac_s);
+      }
+    }
+  }
+  std::printf("(imagined transitions appended: %lld)\n", static_cast<long long>(sink.rows));
+  return 0;
+}
