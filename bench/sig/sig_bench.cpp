@@ -6,7 +6,8 @@
 //              + imagination: B trajectories of H steps every B timesteps (policy = the SAC actor,
 //                stochastic), its time divided by B
 // H = 50 is the longest imagination SII can ask for (H_sig = h_env at L_ssg = 0), H = 25 the
-// value at L_ssg = l0/2. Timings alternate SAC and SAC + SIG blocks to share the machine's state.
+// value at L_ssg = l0/2. Each phase is timed in thread CPU time (robust on a shared machine, where
+// wall time also counts the waits for a core) and in wall time; the table's ms are CPU ms.
 //
 //   siglab_sig_bench [timesteps=300] [rounds=3]
 #include "imagination.hpp"
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 using namespace siglab;
@@ -58,7 +60,18 @@ Data synthetic(sdk::Rng& rng) {
   return d;
 }
 
-double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// Thread CPU seconds and wall seconds since a mark.
+struct Mark {
+  Clock::time_point wall = Clock::now();
+  double cpu = cpu_now();
+  static double cpu_now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  }
+  double cpu_s() const { return cpu_now() - cpu; }
+  double wall_s() const { return std::chrono::duration<double>(Clock::now() - wall).count(); }
+};
 
 struct SacPolicy {
   algorithms::Sac* sac;
@@ -110,29 +123,29 @@ int main(int argc, char** argv) {
 
   std::printf("SAC vs SAC + SIG per timestep, obs %d, act %d, batch %u, nets 256x256 (SSG: three Linear layers)\n",
               kObs, kAct, kBatch);
-  std::printf("%-6s %-4s %-4s %12s %12s %12s %12s %8s\n", "round", "H", "B", "sac_ms", "ssg_ms", "imagine_ms",
-              "sac+sig_ms", "ratio");
+  std::printf("%-6s %-4s %-4s %10s %10s %11s %11s %6s %10s\n", "round", "H", "B", "sac_ms", "ssg_ms", "imagine_ms",
+              "sac+sig_ms", "ratio", "wall_ratio");
   const uint32_t horizons[] = {50, 25};
   const uint32_t batches[] = {1, 10, 50};
   for (int r = 0; r < rounds; ++r) {
     for (uint32_t h : horizons) {
       for (uint32_t b : batches) {
-        auto t0 = Clock::now();
+        Mark m;
         for (int t = 0; t < timesteps; ++t) sac.update(batch, nullptr, t);
-        const double sac_s = seconds(t0) / timesteps;
-        t0 = Clock::now();
+        const double sac_s = m.cpu_s() / timesteps, sac_w = m.wall_s() / timesteps;
+        m = Mark();
         for (int t = 0; t < timesteps; ++t) ssg.update(batch);
-        const double ssg_s = seconds(t0) / timesteps;
+        const double ssg_s = m.cpu_s() / timesteps, ssg_w = m.wall_s() / timesteps;
         // Imagination: timesteps/B rounds of B trajectories (at least one round).
         const int calls = std::max(1, timesteps / int(b));
-        t0 = Clock::now();
+        m = Mark();
         for (int c = 0; c < calls; ++c)
           imaginer.run(ssg, filter, data.obs.data() + size_t(c % (kBatch / b)) * b * kObs, b, h, sdk::Policy(&p),
                        sdk::TransitionSink(&s));
-        const double imagine_s = seconds(t0) / (double(calls) * b);
+        const double imagine_s = m.cpu_s() / (double(calls) * b), imagine_w = m.wall_s() / (double(calls) * b);
         const double total = sac_s + ssg_s + imagine_s;
-        std::printf("%-6d %-4u %-4u %12.3f %12.3f %12.3f %12.3f %8.2f\n", r + 1, h, b, 1e3 * sac_s, 1e3 * ssg_s,
-                    1e3 * imagine_s, 1e3 * total, total / sac_s);
+        std::printf("%-6d %-4u %-4u %10.3f %10.3f %11.3f %11.3f %6.2f %10.2f\n", r + 1, h, b, 1e3 * sac_s,
+                    1e3 * ssg_s, 1e3 * imagine_s, 1e3 * total, total / sac_s, (sac_w + ssg_w + imagine_w) / sac_w);
       }
     }
   }
