@@ -52,7 +52,7 @@ Rows query_script(const std::string& db_path, const std::string& setup, const st
 
 }  // namespace
 
-TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less; kappa_1 from the database", "[e2e][sig]") {
+TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less, and the database gives kappa_1", "[e2e][sig]") {
   TempDir dir("sig_run");
   const std::string db = dir.file("sig.db");
   const Result r = run_siglab({"run", write_config(dir, kSigRun), "--db", db, "--quiet"});

@@ -30,7 +30,7 @@ TEST_CASE("the reward filter snaps predictions within eps0 of each level and rej
   }
 }
 
-TEST_CASE("overlapping bands pick the nearest level; continuous tasks pass predictions through", "[sig][filter]") {
+TEST_CASE("overlapping bands pick the nearest level, continuous tasks pass predictions through", "[sig][filter]") {
   const RewardFilter close({0.0f, 0.015f}, {0, 1}, 0.01f);
   CHECK(close.apply(0.006f).reward == 0.0f);
   CHECK(close.apply(0.009f).reward == 0.015f);

@@ -9,6 +9,23 @@
 
 namespace siglab::test {
 
+// A plain (seq_len 1) batch over caller-owned row-major arrays.
+inline siglab_batch batch_of(uint32_t n, int obs_dim, int act_dim, const float* obs, const float* act,
+                             const float* reward, const float* next_obs, const float* mask) {
+  siglab_batch b{};
+  b.struct_size = sizeof b;
+  b.n = n;
+  b.seq_len = 1;
+  b.obs_dim = uint32_t(obs_dim);
+  b.act_dim = uint32_t(act_dim);
+  b.obs = obs;
+  b.act = act;
+  b.reward = reward;
+  b.next_obs = next_obs;
+  b.mask = mask;
+  return b;
+}
+
 // Transitions stored row-major; sample(n) returns rows 0,1,2,... cyclically (deterministic).
 struct FakeReplay {
   int obs_dim, act_dim;
@@ -39,18 +56,7 @@ struct FakeReplay {
       s_reward[i] = reward[cursor];
       s_mask[i] = mask[cursor];
     }
-    siglab_batch b{};
-    b.struct_size = sizeof b;
-    b.n = n;
-    b.seq_len = 1;
-    b.obs_dim = uint32_t(obs_dim);
-    b.act_dim = uint32_t(act_dim);
-    b.obs = s_obs.data();
-    b.act = s_act.data();
-    b.reward = s_reward.data();
-    b.next_obs = s_next.data();
-    b.mask = s_mask.data();
-    return b;
+    return batch_of(n, obs_dim, act_dim, s_obs.data(), s_act.data(), s_reward.data(), s_next.data(), s_mask.data());
   }
 
   siglab_sampler c_api() {

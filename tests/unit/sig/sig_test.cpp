@@ -109,7 +109,7 @@ TEST_CASE("train, advise and imagine as the trainer calls them", "[sig][generato
   CHECK(host.scalars["sig/rejected_uncertain"] == std::vector<double>{0, 0, 0});
 }
 
-TEST_CASE("save_state/load_state restore the generator; a foreign state is refused", "[sig][generator]") {
+TEST_CASE("save_state/load_state restore the generator, a foreign state is refused", "[sig][generator]") {
   sig::Sig a(small_config(), task_spec(), 5);
   test::FakeReplay data = linear_data();
   const siglab_sampler sampler = data.c_api();

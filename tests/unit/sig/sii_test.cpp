@@ -27,7 +27,7 @@ TEST_CASE("H_sig and R_sig at L = 0, l0/2, l0 and above l0", "[sig][sii]") {
   CHECK(Sii::ratio_for(0.1, std::nan(""), 0.25f) == 0.0f);
 }
 
-TEST_CASE("l0 is the first loss; horizon and ratio follow the latest loss", "[sig][sii]") {
+TEST_CASE("l0 is the first loss, horizon and ratio follow the latest loss", "[sig][sii]") {
   Sii sii(SiiOptions{50, 0.1f, 0.5, 0.2, 1000, 0});
   CHECK(sii.horizon() == 0);
   CHECK(sii.ratio() == 0.0f);

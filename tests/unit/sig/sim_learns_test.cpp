@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "plugin_env.hpp"
+#include "sig_fakes.hpp"
 #include "ssg.hpp"
 
 #include <cmath>
@@ -67,18 +68,8 @@ void check_sim_learns(const char* library, const char* component, const char* co
       std::copy_n(&train.next[k * od], od, &bn[i * od]);
       br[i] = train.rew[k];
     }
-    siglab_batch b{};
-    b.struct_size = sizeof b;
-    b.n = batch;
-    b.seq_len = 1;
-    b.obs_dim = uint32_t(od);
-    b.act_dim = uint32_t(ad);
-    b.obs = bo.data();
-    b.act = ba.data();
-    b.reward = br.data();
-    b.next_obs = bn.data();
-    b.mask = mask.data();
-    const double l = ssg.update(b).l_ssg();
+    const double l =
+        ssg.update(test::batch_of(batch, od, ad, bo.data(), ba.data(), br.data(), bn.data(), mask.data())).l_ssg();
     if (u == 0) {
       l0 = l;
       first_heldout = ssg.evaluate(held.obs.data(), held.act.data(), held.rew.data(), held.next.data(), int(held.n)).l_s;

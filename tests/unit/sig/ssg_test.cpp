@@ -2,6 +2,7 @@
 // against central finite differences, including the closed loop: L_A's gradient reaches SIM.
 #include <catch2/catch.hpp>
 
+#include "sig_fakes.hpp"
 #include "ssg.hpp"
 
 #include <cmath>
@@ -165,7 +166,7 @@ std::vector<float> grads(nn::Mlp& net) { return {net.grads().begin(), net.grads(
 
 }  // namespace
 
-TEST_CASE("SSG gradients match finite differences; L_A's gradient reaches SIM", "[sig][ssg][gradient]") {
+TEST_CASE("SSG gradients match finite differences, and L_A's gradient reaches SIM", "[sig][ssg][gradient]") {
   const int obs_dim = 3, act_dim = 2;
   const Data d = make_data(8, obs_dim, act_dim, 11);
   Ssg with = random_ssg(true, d, obs_dim, act_dim);
@@ -189,16 +190,8 @@ TEST_CASE("SSG gradients match finite differences; L_A's gradient reaches SIM", 
 TEST_CASE("an SSG update lowers the loss on its batch and the state round-trips", "[sig][ssg]") {
   const Data d = make_data(64, 3, 2, 5);
   Ssg ssg = random_ssg(true, d, 3, 2, 1e-2f);
-  siglab_batch b{};
-  b.struct_size = sizeof b;
-  b.n = uint32_t(d.n);
-  b.seq_len = 1;
-  b.obs_dim = 3;
-  b.act_dim = 2;
-  b.obs = d.obs.data();
-  b.act = d.act.data();
-  b.reward = d.rew.data();
-  b.next_obs = d.next.data();
+  const siglab_batch b =
+      test::batch_of(uint32_t(d.n), 3, 2, d.obs.data(), d.act.data(), d.rew.data(), d.next.data(), nullptr);
   const double first = ssg.update(b).l_ssg();
   for (int i = 0; i < 200; ++i) ssg.update(b);
   CHECK(ssg.evaluate(d.obs.data(), d.act.data(), d.rew.data(), d.next.data(), d.n).l_ssg() < 0.8 * first);
