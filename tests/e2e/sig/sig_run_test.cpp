@@ -103,3 +103,18 @@ TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less, and the d
   CHECK(table2[0][7] == std::to_string(std::lround(t_sig + (2000.0 - t_sig) * 0.015625)));
   CHECK(table2[0][8] == std::to_string(kappa));
 }
+
+TEST_CASE("SAC + SIG runs are reproducible: the same seed gives identical scalars, events and episodes", "[e2e][sig][determinism]") {
+  TempDir dir("sig_determinism");
+  const std::string config = write_config(dir, kSigRun);
+  for (const char* db : {"a.db", "b.db"})
+    REQUIRE(run_siglab({"run", config, "--db", dir.file(db), "--quiet", "--set", "trainer.total_timesteps=600"}).exit_code == 0);
+  for (const char* sql : {"SELECT timestep, env_steps, key, value FROM scalars ORDER BY key, timestep",
+                          "SELECT timestep, env_steps, kind, payload FROM events ORDER BY event_id",
+                          "SELECT timestep, env_steps, kind, return, length, success FROM episodes ORDER BY episode_id"}) {
+    INFO(sql);
+    const Rows a = query(dir.file("a.db"), sql);
+    CHECK(a.size() > 1);
+    CHECK(a == query(dir.file("b.db"), sql));
+  }
+}
