@@ -3,7 +3,7 @@ siglab_add_test(e2e_test
   SOURCES host_runs_test.cpp bad_config_test.cpp run_lifecycle_test.cpp cli_commands_test.cpp
   LABELS e2e TIMEOUT 600)
 target_link_libraries(e2e_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation siglab_extraction siglab_push fixture_failing fixture_abi_too_new)
+add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation siglab_extraction siglab_push siglab_lift siglab_door fixture_failing fixture_abi_too_new)
 siglab_add_test(out_of_tree_plugin_test SOURCES out_of_tree_plugin_test.cpp LABELS e2e TIMEOUT 600)
 add_dependencies(out_of_tree_plugin_test siglab siglab_pendulum siglab_random)
 target_compile_definitions(out_of_tree_plugin_test PRIVATE SIGLAB_TEST_CMAKE="${CMAKE_COMMAND}")

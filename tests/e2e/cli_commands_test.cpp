@@ -103,3 +103,16 @@ TEST_CASE("siglab render draws an episode as SVG from above and the side", "[e2e
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.out, Catch::Contains("--policy: 'clever' is not one of demo, random"));
 }
+
+TEST_CASE("the arm tasks' demonstrators run through siglab demo and render", "[e2e][demo][arm]") {
+  TempDir dir("arm");
+  for (const char* env : {"lift", "door"}) {
+    Result r = run_siglab({"demo", "--env", env, "--episodes", "5", "--seed", "4"});
+    INFO(r.out);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("success rate 1.00"));
+    r = run_siglab({"render", "--env", env, "--out", dir.file(std::string(env) + ".svg")});
+    CHECK(r.exit_code == 0);
+    CHECK(read_file(dir.file(std::string(env) + ".svg")).find("fill='#3b6fc4'") != std::string::npos);  // the arm
+  }
+}
