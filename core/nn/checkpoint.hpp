@@ -17,10 +17,9 @@ namespace siglab::nn {
 inline void save_params(ByteWriter& w, const Mlp& net) { w.put_array(net.params()); }
 inline void load_params(ByteReader& r, Mlp& net) { r.get_array(net.params()); }
 
-// sdk::Rng is trivially copyable but has 7 padding bytes after its last member (a bool), whose
-// values are indeterminate: copying the whole object would make two equal states compare unequal.
-// Its members are private and standard-layout (declaration order: uint64_t[4], double, bool), so
-// the meaningful bytes are the first kRngBytes. (An accessor in the SDK would be cleaner.)
+// sdk::Rng is trivially copyable and standard-layout (uint64_t[4], double, then the spare flag,
+// whose low byte holds it). The first kRngBytes are the meaningful ones; checkpoints written
+// before the flag became a full word (when the rest was padding) keep reading the same.
 inline constexpr std::size_t kRngBytes = 4 * sizeof(uint64_t) + sizeof(double) + sizeof(bool);
 static_assert(std::is_standard_layout_v<sdk::Rng> && sizeof(sdk::Rng) >= kRngBytes);
 

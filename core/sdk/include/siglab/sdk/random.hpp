@@ -15,7 +15,7 @@ class Rng {
   void reseed(uint64_t seed) {
     uint64_t x = seed;
     for (auto& s : s_) s = splitmix64(x);
-    has_spare_ = false;
+    has_spare_ = 0;
   }
 
   uint64_t next_u64() {
@@ -40,7 +40,7 @@ class Rng {
   // Standard normal (Marsaglia polar method; keeps the spare draw).
   double normal() {
     if (has_spare_) {
-      has_spare_ = false;
+      has_spare_ = 0;
       return spare_;
     }
     double u, v, s;
@@ -51,7 +51,7 @@ class Rng {
     } while (s >= 1.0 || s == 0.0);
     const double m = std::sqrt(-2.0 * std::log(s) / s);
     spare_ = v * m;
-    has_spare_ = true;
+    has_spare_ = 1;
     return u * m;
   }
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
@@ -73,7 +73,11 @@ class Rng {
   static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   uint64_t s_[4];
   double spare_ = 0.0;
-  bool has_spare_ = false;
+  // A full word, not a bool: the object then has no padding bytes, so copying it as bytes into a
+  // checkpoint gives equal bytes for equal states (the low byte is the flag, as a bool's was).
+  uint64_t has_spare_ = 0;
 };
+
+static_assert(sizeof(Rng) == 6 * sizeof(uint64_t), "sdk::Rng must stay free of padding bytes");
 
 }  // namespace siglab::sdk
