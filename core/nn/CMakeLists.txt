@@ -6,7 +6,8 @@ add_library(siglab_nn STATIC
   mlp.cpp
   param_ops.cpp
   q_function.cpp
-  tanh_gaussian.cpp)
+  tanh_gaussian.cpp
+  twin_critic.cpp)
 add_library(siglab::nn ALIAS siglab_nn)
 # Headers are included as "nn/xxx.hpp" (and the header-only "rl/targets.hpp").
 target_include_directories(siglab_nn PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <string>
 
 namespace siglab::algorithms {
@@ -41,69 +40,40 @@ const char* const Sac::config_schema = R"json({
 })json";
 
 namespace {
-
-[[noreturn]] void bad_config(const std::string& what) { throw Error(SIGLAB_E_BAD_CONFIG, "sac config: " + what); }
-
-template <class T>
-T read(const nlohmann::json& j, const char* key, T fallback) {
-  if (!j.contains(key)) return fallback;
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    bad_config(std::string(key) + " has the wrong type");
-  }
-}
-
-nn::Init read_init(const nlohmann::json& j, const char* key, nn::Init fallback) {
-  if (!j.contains(key)) return fallback;
-  const std::string s = read<std::string>(j, key, "");
-  if (s == "xavier") return nn::Init::xavier_uniform;
-  if (s == "pytorch") return nn::Init::pytorch_default;
-  bad_config(std::string(key) + " must be \"xavier\" or \"pytorch\"");
-}
-
 std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
-
 }  // namespace
 
-SacConfig SacConfig::from_json(const nlohmann::json& j) {
-  if (!j.is_object()) bad_config("not an object");
-  static const std::set<std::string> known = {
-      "hidden", "actor_lr", "critic_lr", "alpha_lr", "gamma", "tau", "alpha", "auto_alpha",
-      "target_entropy", "batch_size", "target_update_interval", "critic_grad_clip",
-      "actor_grad_clip", "mcac", "use_demos", "pretrain_updates", "actor_init", "critic_init"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad_config("unknown key \"" + key + "\"");
-  SacConfig c;
-  c.hidden = read(j, "hidden", c.hidden);
-  if (c.hidden.empty()) bad_config("hidden needs at least one layer");
-  for (int h : c.hidden)
-    if (h <= 0 || h > 65536) bad_config("hidden widths must be in 1..65536");
-  c.actor_lr = read(j, "actor_lr", c.actor_lr);
-  c.critic_lr = read(j, "critic_lr", c.critic_lr);
-  c.alpha_lr = read(j, "alpha_lr", c.alpha_lr);
-  c.gamma = read(j, "gamma", c.gamma);
-  c.tau = read(j, "tau", c.tau);
-  c.alpha = read(j, "alpha", c.alpha);
-  c.auto_alpha = read(j, "auto_alpha", c.auto_alpha);
-  if (j.contains("target_entropy")) c.target_entropy = read(j, "target_entropy", 0.0f);
-  c.batch_size = read(j, "batch_size", c.batch_size);
-  c.target_update_interval = read(j, "target_update_interval", c.target_update_interval);
-  c.critic_grad_clip = read(j, "critic_grad_clip", c.critic_grad_clip);
-  c.actor_grad_clip = read(j, "actor_grad_clip", c.actor_grad_clip);
-  c.mcac = read(j, "mcac", c.mcac);
-  c.use_demos = read(j, "use_demos", c.use_demos);
-  c.pretrain_updates = read(j, "pretrain_updates", c.pretrain_updates);
-  c.actor_init = read_init(j, "actor_init", c.actor_init);
-  c.critic_init = read_init(j, "critic_init", c.critic_init);
-  if (!(c.gamma >= 0 && c.gamma <= 1)) bad_config("gamma must be in [0, 1]");
-  if (!(c.tau >= 0 && c.tau <= 1)) bad_config("tau must be in [0, 1]");
-  if (!(c.actor_lr >= 0 && c.critic_lr >= 0 && c.alpha_lr >= 0)) bad_config("learning rates must be >= 0");
-  if (!(c.alpha >= 0)) bad_config("alpha must be >= 0");
-  if (c.auto_alpha && !(c.alpha > 0)) bad_config("auto_alpha needs alpha > 0 (its initial value)");
-  if (c.batch_size == 0) bad_config("batch_size must be >= 1");
-  if (c.target_update_interval == 0) bad_config("target_update_interval must be >= 1");
-  if (!(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0)) bad_config("gradient clips must be >= 0");
+SacConfig SacConfig::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "sac", Sac::config_schema), SacConfig{}); }
+
+SacConfig SacConfig::read(const sdk::ConfigReader& r, SacConfig c) {
+  c.hidden = r.widths("hidden", c.hidden);
+  c.actor_lr = r.get("actor_lr", c.actor_lr);
+  c.critic_lr = r.get("critic_lr", c.critic_lr);
+  c.alpha_lr = r.get("alpha_lr", c.alpha_lr);
+  c.gamma = r.get("gamma", c.gamma);
+  c.tau = r.get("tau", c.tau);
+  c.alpha = r.get("alpha", c.alpha);
+  c.auto_alpha = r.get("auto_alpha", c.auto_alpha);
+  if (r.has("target_entropy")) c.target_entropy = r.get("target_entropy", 0.0f);
+  c.batch_size = r.get("batch_size", c.batch_size);
+  c.target_update_interval = r.get("target_update_interval", c.target_update_interval);
+  c.critic_grad_clip = r.get("critic_grad_clip", c.critic_grad_clip);
+  c.actor_grad_clip = r.get("actor_grad_clip", c.actor_grad_clip);
+  c.mcac = r.get("mcac", c.mcac);
+  c.use_demos = r.get("use_demos", c.use_demos);
+  c.pretrain_updates = r.get("pretrain_updates", c.pretrain_updates);
+  const std::initializer_list<std::pair<const char*, nn::Init>> inits = {{"xavier", nn::Init::xavier_uniform},
+                                                                         {"pytorch", nn::Init::pytorch_default}};
+  c.actor_init = r.choice("actor_init", c.actor_init, inits);
+  c.critic_init = r.choice("critic_init", c.critic_init, inits);
+  r.require(c.gamma >= 0 && c.gamma <= 1, "gamma must be in [0, 1]");
+  r.require(c.tau >= 0 && c.tau <= 1, "tau must be in [0, 1]");
+  r.require(c.actor_lr >= 0 && c.critic_lr >= 0 && c.alpha_lr >= 0, "learning rates must be >= 0");
+  r.require(c.alpha >= 0, "alpha must be >= 0");
+  r.require(!c.auto_alpha || c.alpha > 0, "auto_alpha needs alpha > 0 (its initial value)");
+  r.require(c.batch_size >= 1, "batch_size must be >= 1");
+  r.require(c.target_update_interval >= 1, "target_update_interval must be >= 1");
+  r.require(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0, "gradient clips must be >= 0");
   return c;
 }
 
@@ -117,12 +87,7 @@ Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const
   target_entropy_ = config.target_entropy.value_or(-static_cast<float>(act_dim));
   actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, 2 * act_dim, nn::Activation::relu, nn::Activation::identity});
   actor_.init(config.actor_init, rng_);
-  for (int i = 0; i < 2; ++i) {
-    critics_[i] = nn::QFunction(obs_dim, act_dim, config.hidden);
-    critics_[i].net().init(config.critic_init, rng_);
-    targets_[i] = critics_[i];
-    critic_opts_[i] = nn::Adam(critics_[i].net().params().size(), nn::AdamOptions{config.critic_lr});
-  }
+  critics_ = nn::TwinCritic(obs_dim, act_dim, config.hidden, config.critic_init, config.critic_lr, rng_);
   actor_opt_ = nn::Adam(actor_.params().size(), nn::AdamOptions{config.actor_lr});
   log_alpha_.assign(1, std::log(config.alpha > 0 ? config.alpha : 1.0f));
   log_alpha_grad_.assign(1, 0.0f);
@@ -153,89 +118,76 @@ void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
 }
 
 void Sac::check_batch(const siglab_batch& b) const {
-  if (b.n == 0 || b.seq_len != 1 || static_cast<int>(b.obs_dim) != obs_dim_ ||
-      static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, "sac update: batch with missing arrays or the wrong dims");
+  if (b.n == 0 || b.seq_len != info().seq_len || static_cast<int>(b.obs_dim) != obs_dim_ ||
+      static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask ||
+      (b.seq_len > 1 && !b.valid))
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: batch with missing arrays or the wrong dims");
   if (config_.mcac && !b.mc_return)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, "sac update: mcac needs mc_return in the batch");
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: mcac needs mc_return in the batch");
+}
+
+ConstMatMap Sac::first_steps(const float* rows, int dim, const siglab_batch& b) {
+  return nn::map_of(rows, dim, static_cast<int>(b.n), dim * static_cast<int>(b.seq_len));
+}
+
+void Sac::sample_policy(nn::MlpWorkspace& ws, ConstMatMap obs, nn::TanhGaussian& head) {
+  head.sample(actor_.forward(ws, obs), rng_);
 }
 
 void Sac::compute_target(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
   // a' ~ pi(s') with the current actor, then the soft value of the target critics.
-  const ConstMatMap head = actor_.forward(actor_ws_, nn::batch_view(b.next_obs, obs_dim_, n));
-  head_.sample(head, rng_);
   const ConstMatMap next_obs = nn::batch_view(b.next_obs, obs_dim_, n);
+  sample_policy(actor_ws_, next_obs, head_);
   next_value_.resize(1, n);
-  MatMap v = next_value_.map();
-  const ConstMatMap q1 = targets_[0].forward(target_ws_[0], next_obs, head_.action());
-  const ConstMatMap q2 = targets_[1].forward(target_ws_[1], next_obs, head_.action());
-  v = q1.cwiseMin(q2) - alpha_ * head_.log_prob();
+  next_value_.map() = critics_.target_min(next_obs, head_.action()) - alpha_ * head_.log_prob();
   y_.resize(1, n);
   rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
                     config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
                     rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
 }
 
+double Sac::critic_penalty(const siglab_batch& /*batch*/) { return 0.0; }
+
 Sac::CriticLoss Sac::critic_loss(const siglab_batch& b) {
-  const int n = static_cast<int>(b.n);
-  const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n), act = nn::batch_view(b.act, act_dim_, n);
-  const ConstMatMap y = y_.cmap();
-  dq_.resize(1, n);
-  double loss = 0.0, q_sum = 0.0;
-  for (int i = 0; i < 2; ++i) {
-    const ConstMatMap q = critics_[i].forward(critic_ws_[i], obs, act);
-    MatMap dq = dq_.map();
-    dq = q - y;
-    loss += static_cast<double>(dq.squaredNorm()) / n;
-    q_sum += static_cast<double>(q.sum());
-    // d/dq of mean (q - y)^2
-    dq *= 2.0f / static_cast<float>(n);
-    critics_[i].backward_params(critic_ws_[i], dq_.cmap(), nn::GradMode::overwrite);
-  }
-  return {loss, q_sum / (2.0 * n)};
+  const nn::TwinCritic::Loss l = critics_.mse(first_steps(b.obs, obs_dim_, b), first_steps(b.act, act_dim_, b), y_.cmap());
+  return {l.loss, l.q_mean};
 }
 
 Sac::ActorLoss Sac::actor_loss(const siglab_batch& b, const ConstMatMap* eps) {
   const int n = static_cast<int>(b.n);
-  const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n);
+  const ConstMatMap obs = first_steps(b.obs, obs_dim_, b);
   const ConstMatMap head = actor_.forward(actor_ws_, obs);
   if (eps) head_.sample_with(head, *eps);
   else head_.sample(head, rng_);
-  const ConstMatMap q1 = critics_[0].forward(critic_ws_[0], obs, head_.action());
-  const ConstMatMap q2 = critics_[1].forward(critic_ws_[1], obs, head_.action());
-  const ConstMatMap logp = head_.log_prob();
-  const double loss = (static_cast<double>(alpha_) * logp.cast<double>().sum() -
-                       q1.cwiseMin(q2).cast<double>().sum()) / n;
-  // dL/dq_i = -1/n where Q_i is the minimum (Q1 on ties), 0 elsewhere.
-  d_action_.resize(act_dim_, n);
-  dq_.resize(1, n);
   const float inv_n = 1.0f / static_cast<float>(n);
-  const auto q1_min = (q1.array() <= q2.array()).cast<float>();
-  dq_.map() = (-inv_n * q1_min).matrix();
-  d_action_.map() = critics_[0].backward_action(critic_ws_[0], dq_.cmap());
-  dq_.map() = (-inv_n * (1.0f - q1_min)).matrix();
-  d_action_.map() += critics_[1].backward_action(critic_ws_[1], dq_.cmap());
+  double q_min_sum = 0.0;
+  // dL/da of -mean min_i Q_i(s, a~).
+  const ConstMatMap d_action =
+      critics_.action_grad(obs, head_.action(), -inv_n, nn::TwinCritic::Reduce::min, &q_min_sum);
+  const ConstMatMap logp = head_.log_prob();
+  const double loss = (static_cast<double>(alpha_) * logp.cast<double>().sum() - q_min_sum) / n;
   d_logp_.resize(1, n);
   d_logp_.map().setConstant(alpha_ * inv_n);
   d_head_.resize(2 * act_dim_, n);
-  head_.backward(d_action_.cmap(), d_logp_.cmap(), d_head_.map());
+  head_.backward(d_action, d_logp_.cmap(), d_head_.map());
   actor_.backward(actor_ws_, d_head_.cmap(), nn::GradMode::overwrite, nullptr);
   return {loss, static_cast<double>(logp.cast<double>().sum()) / n};
 }
 
 void Sac::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /*timestep*/) {
+  const std::string who = name_of();
   check_batch(b);
   compute_target(b);
 
   const CriticLoss c = critic_loss(b);
-  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, "sac: critic loss diverged (NaN/Inf)");
-  if (config_.critic_grad_clip > 0)
-    nn::clip_grad_norm({critics_[0].net().grads(), critics_[1].net().grads()}, config_.critic_grad_clip);
-  for (int i = 0; i < 2; ++i) critic_opts_[i].step(critics_[i].net().params(), critics_[i].net().grads());
+  const double penalty = critic_penalty(b);
+  if (!std::isfinite(c.loss) || !std::isfinite(penalty))
+    throw Error(SIGLAB_E_NUMERIC, who + ": critic loss diverged (NaN/Inf)");
+  critics_.step(config_.critic_grad_clip);
 
   const ActorLoss a = actor_loss(b);
-  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, "sac: actor loss diverged (NaN/Inf)");
+  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, who + ": actor loss diverged (NaN/Inf)");
   if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
   actor_opt_.step(actor_.params(), actor_.grads());
 
@@ -250,8 +202,7 @@ void Sac::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /
   }
 
   ++updates_;
-  if (updates_ % config_.target_update_interval == 0)
-    for (int i = 0; i < 2; ++i) nn::soft_update(targets_[i].net().params(), critics_[i].net().params(), config_.tau);
+  if (updates_ % config_.target_update_interval == 0) critics_.soft_update(config_.tau);
 
   host_.report("loss/critic", c.loss);
   host_.report("loss/actor", a.loss);
@@ -271,12 +222,9 @@ std::vector<uint8_t> Sac::save_state() const {
   w.put<int32_t>(obs_dim_);
   w.put<int32_t>(act_dim_);
   nn::save_params(w, actor_);
-  for (int i = 0; i < 2; ++i) {
-    nn::save_params(w, critics_[i].net());
-    nn::save_params(w, targets_[i].net());
-  }
+  critics_.save_networks(w);
   nn::save_adam(w, actor_opt_);
-  for (int i = 0; i < 2; ++i) nn::save_adam(w, critic_opts_[i]);
+  critics_.save_optimisers(w);
   w.put_array(std::span<const float>(log_alpha_));
   nn::save_adam(w, alpha_opt_);
   w.put(alpha_);
@@ -294,12 +242,9 @@ void Sac::load_state(std::span<const uint8_t> bytes) {
     // Read into a copy so a failed load leaves this instance as it was.
     Sac next = *this;
     nn::load_params(r, next.actor_);
-    for (int i = 0; i < 2; ++i) {
-      nn::load_params(r, next.critics_[i].net());
-      nn::load_params(r, next.targets_[i].net());
-    }
+    next.critics_.load_networks(r);
     nn::load_adam(r, next.actor_opt_);
-    for (int i = 0; i < 2; ++i) nn::load_adam(r, next.critic_opts_[i]);
+    next.critics_.load_optimisers(r);
     r.get_array(std::span<float>(next.log_alpha_));
     nn::load_adam(r, next.alpha_opt_);
     next.alpha_ = r.get<float>();
@@ -308,7 +253,7 @@ void Sac::load_state(std::span<const uint8_t> bytes) {
     if (!r.done()) throw std::runtime_error("trailing bytes");
     *this = std::move(next);
   } catch (const std::runtime_error& e) {
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string("sac load_state: ") + e.what());
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " load_state: " + e.what());
   }
 }
 

@@ -15,15 +15,15 @@
 #include "nn/adam.hpp"
 #include "nn/matrix.hpp"
 #include "nn/mlp.hpp"
-#include "nn/q_function.hpp"
 #include "nn/tanh_gaussian.hpp"
+#include "nn/twin_critic.hpp"
 
 #include <siglab/sdk/components.hpp>
+#include <siglab/sdk/config.hpp>
 #include <siglab/sdk/random.hpp>
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <optional>
 
 namespace siglab::algorithms {
@@ -51,9 +51,13 @@ struct SacConfig {
   // Reads a validated config; a missing key takes the default above. Throws sdk::Error
   // (SIGLAB_E_BAD_CONFIG) on an unknown key or a value out of range.
   static SacConfig from_json(const nlohmann::json& j);
+  // The SAC keys of a config whose schema extends SAC's (GQE, CQL); defaults from `base`.
+  static SacConfig read(const sdk::ConfigReader& r, SacConfig base);
 };
 
-class Sac final : public sdk::Algorithm {
+// Not final: GQE (another critic target) and CQL (a critic penalty) are SAC with one step changed,
+// through the two virtual steps below.
+class Sac : public sdk::Algorithm {
  public:
   static constexpr const char* name = "sac";
   static constexpr const char* version = "1.0.0";
@@ -75,7 +79,10 @@ class Sac final : public sdk::Algorithm {
   struct CriticLoss { double loss; double q_mean; };
   struct ActorLoss { double loss; double log_pi_mean; };
   // Step 1: fills target() (1 x n).
-  void compute_target(const siglab_batch& batch);
+  virtual void compute_target(const siglab_batch& batch);
+  // After step 2's gradients: adds an extra critic loss's gradients to both critics and returns
+  // its value (0 and nothing added for SAC).
+  virtual double critic_penalty(const siglab_batch& batch);
   // Step 2 without the optimiser: the loss, and both critics' gradients (overwritten).
   CriticLoss critic_loss(const siglab_batch& batch);
   // Step 3 without the optimiser: the loss and the actor's gradients (overwritten). eps: the
@@ -84,14 +91,20 @@ class Sac final : public sdk::Algorithm {
 
   nn::ConstMatMap target() const { return y_.map(); }
   nn::Mlp& actor() { return actor_; }
-  nn::QFunction& critic(int i) { return critics_[i]; }
-  nn::QFunction& target_critic(int i) { return targets_[i]; }
+  nn::QFunction& critic(int i) { return critics_.critic(i); }
+  nn::QFunction& target_critic(int i) { return critics_.target(i); }
   float alpha() const { return alpha_; }
   const SacConfig& config() const { return config_; }
   int64_t updates() const { return updates_; }
 
- private:
+ protected:
+  // The plugin's name for messages ("sac", "gqe", "cql").
+  virtual const char* name_of() const { return name; }
   void check_batch(const siglab_batch& b) const;
+  // The first step of every sample of b (dim x n): b's rows themselves when seq_len is 1.
+  static nn::ConstMatMap first_steps(const float* rows, int dim, const siglab_batch& b);
+  // Samples a ~ pi(obs) into head (actions and log-probabilities), with the given workspace.
+  void sample_policy(nn::MlpWorkspace& ws, nn::ConstMatMap obs, nn::TanhGaussian& head);
 
   SacConfig config_;
   int obs_dim_, act_dim_;
@@ -100,9 +113,8 @@ class Sac final : public sdk::Algorithm {
   float target_entropy_;
 
   nn::Mlp actor_;
-  std::array<nn::QFunction, 2> critics_, targets_;
+  nn::TwinCritic critics_;
   nn::Adam actor_opt_;
-  std::array<nn::Adam, 2> critic_opts_;
   std::vector<float> log_alpha_, log_alpha_grad_;  // (1) with auto_alpha
   nn::Adam alpha_opt_;
   float alpha_;
@@ -111,8 +123,7 @@ class Sac final : public sdk::Algorithm {
   // Workspaces, sized on first use and reused by every update (no allocation in steady state).
   nn::MlpWorkspace actor_ws_, act_ws_;
   nn::TanhGaussian head_, act_head_;
-  std::array<nn::QWorkspace, 2> critic_ws_, target_ws_;
-  nn::Tensor next_action_, next_value_, y_, dq_, d_action_, d_logp_, d_head_;
+  nn::Tensor next_value_, y_, d_logp_, d_head_;
 };
 
 }  // namespace siglab::algorithms

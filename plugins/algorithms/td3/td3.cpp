@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <string>
 
 namespace siglab::algorithms {
@@ -40,64 +39,38 @@ const char* const Td3::config_schema = R"json({
 
 namespace {
 
-[[noreturn]] void bad_config(const std::string& what) { throw Error(SIGLAB_E_BAD_CONFIG, "td3 config: " + what); }
-
-template <class T>
-T read(const nlohmann::json& j, const char* key, T fallback) {
-  if (!j.contains(key)) return fallback;
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    bad_config(std::string(key) + " has the wrong type");
-  }
-}
-
 std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
 
 float clampf(double x, double lo, double hi) { return static_cast<float>(std::min(std::max(x, lo), hi)); }
 
 }  // namespace
 
-Td3Config Td3Config::from_json(const nlohmann::json& j) {
-  if (!j.is_object()) bad_config("not an object");
-  static const std::set<std::string> known = {
-      "hidden", "actor_lr", "critic_lr", "gamma", "tau", "policy_noise", "noise_clip",
-      "exploration_noise", "policy_delay", "batch_size", "critic_grad_clip", "actor_grad_clip",
-      "mcac", "use_demos", "pretrain_updates", "init"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad_config("unknown key \"" + key + "\"");
-  Td3Config c;
-  c.hidden = read(j, "hidden", c.hidden);
-  if (c.hidden.empty()) bad_config("hidden needs at least one layer");
-  for (int h : c.hidden)
-    if (h <= 0 || h > 65536) bad_config("hidden widths must be in 1..65536");
-  c.actor_lr = read(j, "actor_lr", c.actor_lr);
-  c.critic_lr = read(j, "critic_lr", c.critic_lr);
-  c.gamma = read(j, "gamma", c.gamma);
-  c.tau = read(j, "tau", c.tau);
-  c.policy_noise = read(j, "policy_noise", c.policy_noise);
-  c.noise_clip = read(j, "noise_clip", c.noise_clip);
-  c.exploration_noise = read(j, "exploration_noise", c.exploration_noise);
-  c.policy_delay = read(j, "policy_delay", c.policy_delay);
-  c.batch_size = read(j, "batch_size", c.batch_size);
-  c.critic_grad_clip = read(j, "critic_grad_clip", c.critic_grad_clip);
-  c.actor_grad_clip = read(j, "actor_grad_clip", c.actor_grad_clip);
-  c.mcac = read(j, "mcac", c.mcac);
-  c.use_demos = read(j, "use_demos", c.use_demos);
-  c.pretrain_updates = read(j, "pretrain_updates", c.pretrain_updates);
-  if (j.contains("init")) {
-    const std::string s = read<std::string>(j, "init", "");
-    if (s == "pytorch") c.init = nn::Init::pytorch_default;
-    else if (s == "xavier") c.init = nn::Init::xavier_uniform;
-    else bad_config("init must be \"pytorch\" or \"xavier\"");
-  }
-  if (!(c.gamma >= 0 && c.gamma <= 1)) bad_config("gamma must be in [0, 1]");
-  if (!(c.tau >= 0 && c.tau <= 1)) bad_config("tau must be in [0, 1]");
-  if (!(c.actor_lr >= 0 && c.critic_lr >= 0)) bad_config("learning rates must be >= 0");
-  if (!(c.policy_noise >= 0 && c.noise_clip >= 0 && c.exploration_noise >= 0)) bad_config("noise scales must be >= 0");
-  if (c.policy_delay == 0) bad_config("policy_delay must be >= 1");
-  if (c.batch_size == 0) bad_config("batch_size must be >= 1");
-  if (!(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0)) bad_config("gradient clips must be >= 0");
+Td3Config Td3Config::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "td3", Td3::config_schema), Td3Config{}); }
+
+Td3Config Td3Config::read(const sdk::ConfigReader& r, Td3Config c) {
+  c.hidden = r.widths("hidden", c.hidden);
+  c.actor_lr = r.get("actor_lr", c.actor_lr);
+  c.critic_lr = r.get("critic_lr", c.critic_lr);
+  c.gamma = r.get("gamma", c.gamma);
+  c.tau = r.get("tau", c.tau);
+  c.policy_noise = r.get("policy_noise", c.policy_noise);
+  c.noise_clip = r.get("noise_clip", c.noise_clip);
+  c.exploration_noise = r.get("exploration_noise", c.exploration_noise);
+  c.policy_delay = r.get("policy_delay", c.policy_delay);
+  c.batch_size = r.get("batch_size", c.batch_size);
+  c.critic_grad_clip = r.get("critic_grad_clip", c.critic_grad_clip);
+  c.actor_grad_clip = r.get("actor_grad_clip", c.actor_grad_clip);
+  c.mcac = r.get("mcac", c.mcac);
+  c.use_demos = r.get("use_demos", c.use_demos);
+  c.pretrain_updates = r.get("pretrain_updates", c.pretrain_updates);
+  c.init = r.choice("init", c.init, {{"pytorch", nn::Init::pytorch_default}, {"xavier", nn::Init::xavier_uniform}});
+  r.require(c.gamma >= 0 && c.gamma <= 1, "gamma must be in [0, 1]");
+  r.require(c.tau >= 0 && c.tau <= 1, "tau must be in [0, 1]");
+  r.require(c.actor_lr >= 0 && c.critic_lr >= 0, "learning rates must be >= 0");
+  r.require(c.policy_noise >= 0 && c.noise_clip >= 0 && c.exploration_noise >= 0, "noise scales must be >= 0");
+  r.require(c.policy_delay >= 1, "policy_delay must be >= 1");
+  r.require(c.batch_size >= 1, "batch_size must be >= 1");
+  r.require(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0, "gradient clips must be >= 0");
   return c;
 }
 
@@ -111,12 +84,7 @@ Td3::Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const
   actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, act_dim, nn::Activation::relu, nn::Activation::tanh});
   actor_.init(config.init, rng_);
   target_actor_ = actor_;
-  for (int i = 0; i < 2; ++i) {
-    critics_[i] = nn::QFunction(obs_dim, act_dim, config.hidden);
-    critics_[i].net().init(config.init, rng_);
-    targets_[i] = critics_[i];
-    critic_opts_[i] = nn::Adam(critics_[i].net().params().size(), nn::AdamOptions{config.critic_lr});
-  }
+  critics_ = nn::TwinCritic(obs_dim, act_dim, config.hidden, config.init, config.critic_lr, rng_);
   actor_opt_ = nn::Adam(actor_.params().size(), nn::AdamOptions{config.actor_lr});
 }
 
@@ -144,9 +112,9 @@ void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
 void Td3::check_batch(const siglab_batch& b) const {
   if (b.n == 0 || b.seq_len != 1 || static_cast<int>(b.obs_dim) != obs_dim_ ||
       static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3 update: batch with missing arrays or the wrong dims");
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: batch with missing arrays or the wrong dims");
   if (config_.mcac && !b.mc_return)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3 update: mcac needs mc_return in the batch");
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: mcac needs mc_return in the batch");
 }
 
 void Td3::compute_target(const siglab_batch& b) {
@@ -162,64 +130,49 @@ void Td3::compute_target(const siglab_batch& b) {
       const double noise = std::clamp(config_.policy_noise * rng_.normal(), -c, c);
       a(i, j) = clampf(a_bar(i, j) + noise, -1.0, 1.0);
     }
-  const ConstMatMap q1 = targets_[0].forward(target_ws_[0], next_obs, next_action_.cmap());
-  const ConstMatMap q2 = targets_[1].forward(target_ws_[1], next_obs, next_action_.cmap());
-  next_value_.resize(1, n);
-  next_value_.map() = q1.cwiseMin(q2);
+  const ConstMatMap next_value = critics_.target_min(next_obs, next_action_.cmap());
   y_.resize(1, n);
-  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
+  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value.data(), b.n},
                     config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
                     rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
 }
 
 Td3::CriticLoss Td3::critic_loss(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
-  const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n), act = nn::batch_view(b.act, act_dim_, n);
-  const ConstMatMap y = y_.cmap();
-  dq_.resize(1, n);
-  double loss = 0.0, q_sum = 0.0;
-  for (int i = 0; i < 2; ++i) {
-    const ConstMatMap q = critics_[i].forward(critic_ws_[i], obs, act);
-    MatMap dq = dq_.map();
-    dq = q - y;
-    loss += static_cast<double>(dq.squaredNorm()) / n;
-    q_sum += static_cast<double>(q.sum());
-    dq *= 2.0f / static_cast<float>(n);  // d/dq of mean (q - y)^2
-    critics_[i].backward_params(critic_ws_[i], dq_.cmap(), nn::GradMode::overwrite);
-  }
-  return {loss, q_sum / (2.0 * n)};
+  const nn::TwinCritic::Loss l =
+      critics_.mse(nn::batch_view(b.obs, obs_dim_, n), nn::batch_view(b.act, act_dim_, n), y_.cmap());
+  return {l.loss, l.q_mean};
 }
 
 double Td3::actor_loss(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
   const ConstMatMap obs = nn::batch_view(b.obs, obs_dim_, n);
   const ConstMatMap a = actor_.forward(actor_ws_, obs);
-  const ConstMatMap q1 = critics_[0].forward(critic_ws_[0], obs, a);
-  const double loss = -static_cast<double>(q1.cast<double>().sum()) / n;
-  dq_.resize(1, n);
-  dq_.map().setConstant(-1.0f / static_cast<float>(n));
-  const ConstMatMap d_action = critics_[0].backward_action(critic_ws_[0], dq_.cmap());
+  double q1_sum = 0.0;
+  const ConstMatMap d_action =
+      critics_.action_grad(obs, a, -1.0f / static_cast<float>(n), nn::TwinCritic::Reduce::first, &q1_sum);
   actor_.backward(actor_ws_, d_action, nn::GradMode::overwrite, nullptr);
-  return loss;
+  return -q1_sum / n;
 }
 
-void Td3::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /*timestep*/) {
+double Td3::actor_penalty(const siglab_batch* /*demos*/) { return 0.0; }
+
+void Td3::update(const siglab_batch& b, const siglab_batch* demos, int64_t /*timestep*/) {
+  const std::string who = name_of();
   check_batch(b);
   compute_target(b);
   const CriticLoss c = critic_loss(b);
-  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, "td3: critic loss diverged (NaN/Inf)");
-  if (config_.critic_grad_clip > 0)
-    nn::clip_grad_norm({critics_[0].net().grads(), critics_[1].net().grads()}, config_.critic_grad_clip);
-  for (int i = 0; i < 2; ++i) critic_opts_[i].step(critics_[i].net().params(), critics_[i].net().grads());
+  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, who + ": critic loss diverged (NaN/Inf)");
+  critics_.step(config_.critic_grad_clip);
   ++updates_;
 
   if (updates_ % config_.policy_delay == 0) {
-    const double la = actor_loss(b);
-    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, "td3: actor loss diverged (NaN/Inf)");
+    const double la = actor_loss(b) + actor_penalty(demos);
+    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, who + ": actor loss diverged (NaN/Inf)");
     if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
     actor_opt_.step(actor_.params(), actor_.grads());
     nn::soft_update(target_actor_.params(), actor_.params(), config_.tau);
-    for (int i = 0; i < 2; ++i) nn::soft_update(targets_[i].net().params(), critics_[i].net().params(), config_.tau);
+    critics_.soft_update(config_.tau);
     last_actor_loss_ = la;
     host_.report("loss/actor", la);
   }
@@ -238,12 +191,9 @@ std::vector<uint8_t> Td3::save_state() const {
   w.put<int32_t>(act_dim_);
   nn::save_params(w, actor_);
   nn::save_params(w, target_actor_);
-  for (int i = 0; i < 2; ++i) {
-    nn::save_params(w, critics_[i].net());
-    nn::save_params(w, targets_[i].net());
-  }
+  critics_.save_networks(w);
   nn::save_adam(w, actor_opt_);
-  for (int i = 0; i < 2; ++i) nn::save_adam(w, critic_opts_[i]);
+  critics_.save_optimisers(w);
   w.put(updates_);
   w.put(last_actor_loss_);
   nn::save_rng(w, rng_);
@@ -259,19 +209,16 @@ void Td3::load_state(std::span<const uint8_t> bytes) {
     Td3 next = *this;  // a failed load leaves this instance as it was
     nn::load_params(r, next.actor_);
     nn::load_params(r, next.target_actor_);
-    for (int i = 0; i < 2; ++i) {
-      nn::load_params(r, next.critics_[i].net());
-      nn::load_params(r, next.targets_[i].net());
-    }
+    next.critics_.load_networks(r);
     nn::load_adam(r, next.actor_opt_);
-    for (int i = 0; i < 2; ++i) nn::load_adam(r, next.critic_opts_[i]);
+    next.critics_.load_optimisers(r);
     next.updates_ = r.get<int64_t>();
     next.last_actor_loss_ = r.get<double>();
     nn::load_rng(r, next.rng_);
     if (!r.done()) throw std::runtime_error("trailing bytes");
     *this = std::move(next);
   } catch (const std::runtime_error& e) {
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string("td3 load_state: ") + e.what());
+    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " load_state: " + e.what());
   }
 }
 

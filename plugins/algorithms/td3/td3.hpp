@@ -13,14 +13,14 @@
 #include "nn/adam.hpp"
 #include "nn/matrix.hpp"
 #include "nn/mlp.hpp"
-#include "nn/q_function.hpp"
+#include "nn/twin_critic.hpp"
 
 #include <siglab/sdk/components.hpp>
+#include <siglab/sdk/config.hpp>
 #include <siglab/sdk/random.hpp>
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 
 namespace siglab::algorithms {
 
@@ -43,9 +43,12 @@ struct Td3Config {
   nn::Init init = nn::Init::pytorch_default;
 
   static Td3Config from_json(const nlohmann::json& j);
+  // The TD3 keys of a config whose schema extends TD3's (OEFD); defaults from `base`.
+  static Td3Config read(const sdk::ConfigReader& r, Td3Config base);
 };
 
-class Td3 final : public sdk::Algorithm {
+// Not final: OEFD is TD3 with a behaviour-cloning term on the actor (the virtual step below).
+class Td3 : public sdk::Algorithm {
  public:
   static constexpr const char* name = "td3";
   static constexpr const char* version = "1.0.0";
@@ -69,18 +72,23 @@ class Td3 final : public sdk::Algorithm {
   CriticLoss critic_loss(const siglab_batch& batch);
   // The actor loss -mean Q1(s, pi(s)) and the actor's gradients (overwritten).
   double actor_loss(const siglab_batch& batch);
+  // After actor_loss: adds an extra actor loss's gradients to the actor and returns its value
+  // (0 and nothing added for TD3). demos: the host's demo batch, or nullptr.
+  virtual double actor_penalty(const siglab_batch* demos);
 
   nn::ConstMatMap target() const { return y_.map(); }
   // The smoothed target actions a' (act_dim x n) of the last compute_target.
   nn::ConstMatMap next_action() const { return next_action_.map(); }
   nn::Mlp& actor() { return actor_; }
   nn::Mlp& target_actor() { return target_actor_; }
-  nn::QFunction& critic(int i) { return critics_[i]; }
-  nn::QFunction& target_critic(int i) { return targets_[i]; }
+  nn::QFunction& critic(int i) { return critics_.critic(i); }
+  nn::QFunction& target_critic(int i) { return critics_.target(i); }
   const Td3Config& config() const { return config_; }
   int64_t updates() const { return updates_; }
 
- private:
+ protected:
+  // The plugin's name for messages ("td3", "oefd").
+  virtual const char* name_of() const { return name; }
   void check_batch(const siglab_batch& b) const;
 
   Td3Config config_;
@@ -89,15 +97,13 @@ class Td3 final : public sdk::Algorithm {
   sdk::Rng rng_;
 
   nn::Mlp actor_, target_actor_;
-  std::array<nn::QFunction, 2> critics_, targets_;
+  nn::TwinCritic critics_;
   nn::Adam actor_opt_;
-  std::array<nn::Adam, 2> critic_opts_;
   int64_t updates_ = 0;
   double last_actor_loss_ = 0.0;
 
   nn::MlpWorkspace actor_ws_, target_actor_ws_, act_ws_;
-  std::array<nn::QWorkspace, 2> critic_ws_, target_ws_;
-  nn::Tensor next_action_, next_value_, y_, dq_;
+  nn::Tensor next_action_, y_;
 };
 
 }  // namespace siglab::algorithms

@@ -1,9 +1,6 @@
 #include "sig_config.hpp"
 
-#include <siglab/sdk/types.hpp>
-
-#include <set>
-#include <string>
+#include <siglab/sdk/config.hpp>
 
 namespace siglab::sig {
 
@@ -31,64 +28,36 @@ const char* const kSigConfigSchema = R"json({
   }
 })json";
 
-namespace {
-
-[[noreturn]] void bad_config(const std::string& what) {
-  throw sdk::Error(SIGLAB_E_BAD_CONFIG, "sig config: " + what);
-}
-
-template <class T>
-T read(const nlohmann::json& j, const char* key, T fallback) {
-  if (!j.contains(key)) return fallback;
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    bad_config(std::string(key) + " has the wrong type");
-  }
-}
-
-}  // namespace
-
 SigConfig SigConfig::from_json(const nlohmann::json& j) {
-  if (!j.is_object()) bad_config("not an object");
-  static const std::set<std::string> known = {
-      "hidden", "sim_lr", "avm_lr", "rim_lr", "batch_size", "avm", "std_floor", "standardize_delta", "eps0", "uncertain",
-      "r_max", "eps", "tau", "k_consecutive", "loss_window", "horizon", "imagine_batch"};
-  for (const auto& [key, value] : j.items())
-    if (!known.count(key)) bad_config("unknown key \"" + key + "\"");
+  const sdk::ConfigReader r(j, "sig", kSigConfigSchema);
   SigConfig c;
-  c.hidden = read(j, "hidden", c.hidden);
-  if (c.hidden.empty()) bad_config("hidden needs at least one layer");
-  for (int h : c.hidden)
-    if (h <= 0 || h > 65536) bad_config("hidden widths must be in 1..65536");
-  c.sim_lr = read(j, "sim_lr", c.sim_lr);
-  c.avm_lr = read(j, "avm_lr", c.avm_lr);
-  c.rim_lr = read(j, "rim_lr", c.rim_lr);
-  c.batch_size = read(j, "batch_size", c.batch_size);
-  c.use_avm = read(j, "avm", c.use_avm);
-  c.std_floor = read(j, "std_floor", c.std_floor);
-  c.standardize_delta = read(j, "standardize_delta", c.standardize_delta);
-  c.eps0 = read(j, "eps0", c.eps0);
-  const std::string u = read<std::string>(j, "uncertain", "discard");
-  if (u == "discard") c.uncertain = UncertainPolicy::discard;
-  else if (u == "truncate") c.uncertain = UncertainPolicy::truncate;
-  else bad_config("uncertain must be \"discard\" or \"truncate\"");
-  c.r_max = read(j, "r_max", c.r_max);
-  c.eps = read(j, "eps", c.eps);
-  c.tau = read(j, "tau", c.tau);
-  c.k_consecutive = read(j, "k_consecutive", c.k_consecutive);
-  c.loss_window = read(j, "loss_window", c.loss_window);
-  c.horizon = read(j, "horizon", c.horizon);
-  c.imagine_batch = read(j, "imagine_batch", c.imagine_batch);
-  if (!(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0)) bad_config("learning rates must be >= 0");
-  if (c.batch_size == 0) bad_config("batch_size must be >= 1");
-  if (!(c.std_floor >= 0)) bad_config("std_floor must be >= 0");
-  if (!(c.eps0 >= 0)) bad_config("eps0 must be >= 0");
-  if (!(c.r_max >= 0 && c.r_max <= 1)) bad_config("r_max must be in [0, 1]");
-  if (!(c.eps >= 0 && c.tau >= 0)) bad_config("eps and tau must be >= 0");
-  if (c.k_consecutive < 1) bad_config("k_consecutive must be >= 1");
-  if (c.loss_window < 0 || c.horizon < 0) bad_config("loss_window and horizon must be >= 0");
-  if (c.imagine_batch == 0) bad_config("imagine_batch must be >= 1");
+  c.hidden = r.widths("hidden", c.hidden);
+  c.sim_lr = r.get("sim_lr", c.sim_lr);
+  c.avm_lr = r.get("avm_lr", c.avm_lr);
+  c.rim_lr = r.get("rim_lr", c.rim_lr);
+  c.batch_size = r.get("batch_size", c.batch_size);
+  c.use_avm = r.get("avm", c.use_avm);
+  c.std_floor = r.get("std_floor", c.std_floor);
+  c.standardize_delta = r.get("standardize_delta", c.standardize_delta);
+  c.eps0 = r.get("eps0", c.eps0);
+  c.uncertain = r.choice("uncertain", c.uncertain,
+                         {{"discard", UncertainPolicy::discard}, {"truncate", UncertainPolicy::truncate}});
+  c.r_max = r.get("r_max", c.r_max);
+  c.eps = r.get("eps", c.eps);
+  c.tau = r.get("tau", c.tau);
+  c.k_consecutive = r.get("k_consecutive", c.k_consecutive);
+  c.loss_window = r.get("loss_window", c.loss_window);
+  c.horizon = r.get("horizon", c.horizon);
+  c.imagine_batch = r.get("imagine_batch", c.imagine_batch);
+  r.require(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0, "learning rates must be >= 0");
+  r.require(c.batch_size >= 1, "batch_size must be >= 1");
+  r.require(c.std_floor >= 0, "std_floor must be >= 0");
+  r.require(c.eps0 >= 0, "eps0 must be >= 0");
+  r.require(c.r_max >= 0 && c.r_max <= 1, "r_max must be in [0, 1]");
+  r.require(c.eps >= 0 && c.tau >= 0, "eps and tau must be >= 0");
+  r.require(c.k_consecutive >= 1, "k_consecutive must be >= 1");
+  r.require(c.loss_window >= 0 && c.horizon >= 0, "loss_window and horizon must be >= 0");
+  r.require(c.imagine_batch >= 1, "imagine_batch must be >= 1");
   return c;
 }
 

@@ -1,0 +1,94 @@
+#include "nn/twin_critic.hpp"
+
+#include "nn/checkpoint.hpp"
+#include "nn/param_ops.hpp"
+
+namespace siglab::nn {
+
+TwinCritic::TwinCritic(int obs_dim, int act_dim, const std::vector<int>& hidden, Init init, float lr, sdk::Rng& rng) {
+  for (int i = 0; i < 2; ++i) {
+    critics_[i] = QFunction(obs_dim, act_dim, hidden);
+    critics_[i].net().init(init, rng);
+    targets_[i] = critics_[i];
+    opts_[i] = Adam(critics_[i].net().params().size(), AdamOptions{lr});
+  }
+}
+
+ConstMatMap TwinCritic::target_min(ConstMatMap obs, ConstMatMap act) {
+  const ConstMatMap q1 = targets_[0].forward(target_ws_[0], obs, act);
+  const ConstMatMap q2 = targets_[1].forward(target_ws_[1], obs, act);
+  value_.resize(1, static_cast<int>(obs.cols()));
+  value_.map() = q1.cwiseMin(q2);
+  return value_.cmap();
+}
+
+TwinCritic::Loss TwinCritic::mse(ConstMatMap obs, ConstMatMap act, ConstMatMap y) {
+  const int n = static_cast<int>(obs.cols());
+  dq_.resize(1, n);
+  double loss = 0.0, q_sum = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const ConstMatMap q = critics_[i].forward(ws_[i], obs, act);
+    MatMap dq = dq_.map();
+    dq = q - y;
+    loss += static_cast<double>(dq.squaredNorm()) / n;
+    q_sum += static_cast<double>(q.sum());
+    dq *= 2.0f / static_cast<float>(n);  // d/dq of mean (q - y)^2
+    critics_[i].backward_params(ws_[i], dq_.cmap(), GradMode::overwrite);
+  }
+  return {loss, q_sum / (2.0 * n)};
+}
+
+void TwinCritic::step(float max_grad_norm) {
+  if (max_grad_norm > 0) clip_grad_norm({critics_[0].net().grads(), critics_[1].net().grads()}, max_grad_norm);
+  for (int i = 0; i < 2; ++i) opts_[i].step(critics_[i].net().params(), critics_[i].net().grads());
+}
+
+void TwinCritic::soft_update(float tau) {
+  for (int i = 0; i < 2; ++i) nn::soft_update(targets_[i].net().params(), critics_[i].net().params(), tau);
+}
+
+ConstMatMap TwinCritic::action_grad(ConstMatMap obs, ConstMatMap act, float weight, Reduce reduce, double* q_sum) {
+  const int n = static_cast<int>(obs.cols());
+  d_action_.resize(critics_[0].act_dim(), n);
+  dq_.resize(1, n);
+  const ConstMatMap q1 = critics_[0].forward(ws_[0], obs, act);
+  if (reduce == Reduce::first) {
+    if (q_sum) *q_sum = static_cast<double>(q1.cast<double>().sum());
+    dq_.map().setConstant(weight);
+    d_action_.map() = critics_[0].backward_action(ws_[0], dq_.cmap());
+    return d_action_.cmap();
+  }
+  const ConstMatMap q2 = critics_[1].forward(ws_[1], obs, act);
+  if (q_sum) *q_sum = static_cast<double>(q1.cwiseMin(q2).cast<double>().sum());
+  // dL/dq_i = weight where Q_i is the minimum (Q_1 on ties), 0 elsewhere.
+  const auto q1_min = (q1.array() <= q2.array()).cast<float>();
+  dq_.map() = (weight * q1_min).matrix();
+  d_action_.map() = critics_[0].backward_action(ws_[0], dq_.cmap());
+  dq_.map() = (weight * (1.0f - q1_min)).matrix();
+  d_action_.map() += critics_[1].backward_action(ws_[1], dq_.cmap());
+  return d_action_.cmap();
+}
+
+void TwinCritic::save_networks(ByteWriter& w) const {
+  for (int i = 0; i < 2; ++i) {
+    save_params(w, critics_[i].net());
+    save_params(w, targets_[i].net());
+  }
+}
+
+void TwinCritic::load_networks(ByteReader& r) {
+  for (int i = 0; i < 2; ++i) {
+    load_params(r, critics_[i].net());
+    load_params(r, targets_[i].net());
+  }
+}
+
+void TwinCritic::save_optimisers(ByteWriter& w) const {
+  for (int i = 0; i < 2; ++i) save_adam(w, opts_[i]);
+}
+
+void TwinCritic::load_optimisers(ByteReader& r) {
+  for (int i = 0; i < 2; ++i) load_adam(r, opts_[i]);
+}
+
+}  // namespace siglab::nn
