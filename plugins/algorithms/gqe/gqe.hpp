@@ -1,0 +1,44 @@
+// GQE: SAC with a lambda-return critic target (algorithms.md, "GQE"). The host hands it windows
+// of n consecutive steps of one stored trajectory (info().seq_len = n; real and imagined alike),
+// every step's soft value V(s'_k) = min_i Qbar_i(s'_k, a') - alpha log pi(a'|s'_k), a' ~ pi(s'_k)
+// is bootstrapped, and the target is rl::lambda_return_target over the window (MCAC: its first
+// step's Monte Carlo return bounds it). Critics and actor train on the window's first step, as SAC.
+#pragma once
+
+#include "sac.hpp"
+
+namespace siglab::algorithms {
+
+struct GqeConfig {
+  SacConfig sac;
+  uint32_t n = 16;      // window length (steps per target)
+  float lambda = 0.9f;  // lambda of the lambda-return
+
+  static GqeConfig from_json(const nlohmann::json& j);
+};
+
+class Gqe final : public Sac {
+ public:
+  static constexpr const char* name = "gqe";
+  static constexpr const char* version = "1.0.0";
+  static constexpr const char* description =
+      "GQE: SAC with a normalised truncated lambda-return target over n consecutive steps of one "
+      "trajectory; mcac=true adds the Monte Carlo lower bound";
+  static const char* const config_schema;
+
+  explicit Gqe(const sdk::Context& ctx);
+  Gqe(const GqeConfig& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host = nullptr);
+
+  sdk::AlgorithmInfo info() const override;
+  void compute_target(const siglab_batch& batch) override;
+
+  const GqeConfig& gqe_config() const { return gqe_; }
+
+ protected:
+  const char* name_of() const override { return name; }
+
+ private:
+  GqeConfig gqe_;
+};
+
+}  // namespace siglab::algorithms
