@@ -4,6 +4,9 @@ siglab_add_test(e2e_test
   LABELS e2e TIMEOUT 600)
 target_link_libraries(e2e_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation siglab_extraction siglab_push siglab_lift siglab_door fixture_failing fixture_abi_too_new)
+siglab_add_test(algorithms_smoke_test SOURCES algorithms_smoke_test.cpp LABELS e2e TIMEOUT 600)
+add_dependencies(algorithms_smoke_test siglab siglab_sac siglab_td3 siglab_gqe siglab_oefd siglab_cql siglab_navigation
+                 siglab_extraction siglab_push siglab_lift siglab_door)
 siglab_add_test(out_of_tree_plugin_test SOURCES out_of_tree_plugin_test.cpp LABELS e2e TIMEOUT 600)
 add_dependencies(out_of_tree_plugin_test siglab siglab_pendulum siglab_random)
 target_compile_definitions(out_of_tree_plugin_test PRIVATE SIGLAB_TEST_CMAKE="${CMAKE_COMMAND}")
