@@ -73,7 +73,7 @@ RunConfig resolve_run_config(const json& raw) {
   tc.gamma = t.at("gamma").get<double>();
   tc.replay_capacity = t.at("replay_capacity").get<int64_t>();
   tc.imagined_capacity = t.at("imagined_capacity").get<int64_t>();
-  tc.demo_episodes = t.at("demo_episodes").get<int64_t>();
+  tc.demo_episodes = t.at("demo_episodes").is_null() ? -1 : t.at("demo_episodes").get<int64_t>();
   tc.eval_every = t.at("eval_every").get<int64_t>();
   tc.eval_episodes = t.at("eval_episodes").get<int64_t>();
   tc.log_every = t.at("log_every").get<int64_t>();

@@ -26,7 +26,7 @@ struct TrainerConfig {
   double gamma = 0.99;
   int64_t replay_capacity = 0;
   int64_t imagined_capacity = 0;
-  int64_t demo_episodes = 0;
+  int64_t demo_episodes = 0;  // -1 until the session takes the task's default
   int64_t eval_every = 0;
   int64_t eval_episodes = 0;
   int64_t log_every = 0;

@@ -51,6 +51,12 @@ Session::Session(RunConfig config, const plugin::Registry& registry) : config_(s
   algorithm_.emplace(algo_c, config_.algorithm.config.dump(), seeds.algorithm, &host_, env_->spec());
   if (gen_c) generator_.emplace(*gen_c, config_.generator->config.dump(), seeds.generator, &host_, env_->spec());
 
+  // The task's default demo count where the config leaves it open; the stored config records it.
+  if (config_.trainer.demo_episodes < 0) {
+    const uint32_t declared = env_->spec().demo_episodes;
+    config_.trainer.demo_episodes = declared > 0 ? declared : kDefaultDemoEpisodes;
+    config_.resolved["trainer"]["demo_episodes"] = config_.trainer.demo_episodes;
+  }
   if (algorithm_->info().wants_demos && !env_->spec().has_demonstrator)
     throw ConfigError("algorithm '" + config_.algorithm.name + "' wants demonstrations, but env '" +
                       config_.env.name + "' has no scripted demonstrator");

@@ -15,6 +15,9 @@
 
 namespace siglab::run {
 
+// Demonstrator episodes when neither the config nor the task says how many.
+inline constexpr int64_t kDefaultDemoEpisodes = 20;
+
 class Session {
  public:
   Session(RunConfig config, const plugin::Registry& registry);

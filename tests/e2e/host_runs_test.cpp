@@ -67,3 +67,23 @@ TEST_CASE("two runs in one database get their own rows", "[e2e]") {
   CHECK(query_one(db, "SELECT group_concat(seed) FROM (SELECT seed FROM runs ORDER BY run_id)") == "3,9");
   CHECK(query_one(db, "SELECT count(DISTINCT run_id) FROM scalars") == "2");
 }
+
+TEST_CASE("without trainer.demo_episodes a run takes the task's demo count and records it", "[e2e][demos]") {
+  TempDir dir("task-demos");
+  const std::string db = dir.file("d.db");
+  const std::string config = write_config(dir, R"({
+    "experiment": "e2e", "seed": 1, "env": {"name": "extraction"},
+    "algorithm": {"name": "sac", "config": {"mcac": true, "hidden": [16, 16], "batch_size": 16}},
+    "trainer": {"total_timesteps": 60, "eval_every": 0, "eval_episodes": 1, "log_every": 30, "replay_capacity": 10000}
+  })");
+  const Result r = run_siglab({"run", config, "--db", db, "--quiet"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK(query_one(db, "SELECT json_extract(config_json, '$.trainer.demo_episodes') FROM runs") == "50");
+  CHECK(query_one(db, "SELECT count(*) FROM episodes WHERE kind = 'demo'") == "50");
+  // A task that declares none (Pendulum) records the host's default; an explicit count wins.
+  REQUIRE(run_siglab({"run", write_config(dir, kShortRun, "p.json"), "--db", dir.file("p.db"), "--quiet"}).exit_code == 0);
+  CHECK(query_one(dir.file("p.db"), "SELECT json_extract(config_json, '$.trainer.demo_episodes') FROM runs") == "20");
+  REQUIRE(run_siglab({"run", config, "--db", dir.file("e.db"), "--quiet", "--set", "trainer.demo_episodes=3"}).exit_code == 0);
+  CHECK(query_one(dir.file("e.db"), "SELECT count(*) FROM episodes WHERE kind = 'demo'") == "3");
+}

@@ -50,6 +50,7 @@ sdk::EnvSpec Extraction::spec() const {
   s.level_terminal = {0, 1};
   s.level_success = {0, 1};
   s.has_demonstrator = true;
+  s.demo_episodes = 50;  // MCAC's count for this task (algorithms.md)
   s.control_dt = substeps_ * dt_;
   return s;
 }

@@ -30,6 +30,7 @@ sdk::EnvSpec Navigation::spec() const {
   s.level_terminal = {1, 0, 1};
   s.level_success = {0, 0, 1};
   s.has_demonstrator = true;
+  s.demo_episodes = 20;  // MCAC's count for this task (algorithms.md)
   s.control_dt = 0.0;  // not a physical time step
   return s;
 }

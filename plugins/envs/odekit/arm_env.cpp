@@ -23,6 +23,7 @@ siglab::sdk::EnvSpec ArmEnv::spec() const {
   s.level_terminal = {0, 1};
   s.level_success = {0, 1};
   s.has_demonstrator = true;
+  s.demo_episodes = 100;  // MCAC's count for this task (algorithms.md)
   s.control_dt = config_.substeps * config_.dt;
   return s;
 }

@@ -5,6 +5,7 @@
 #include <siglab/sdk/plugin.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace {
@@ -156,4 +157,21 @@ TEST_CASE("the descriptor refuses another ABI major and lists its components", "
   REQUIRE(d->component_count == 1);
   CHECK(std::string(d->components[0]->name) == "counting");
   CHECK(d->components[0]->kind == SIGLAB_KIND_ENV);
+}
+
+TEST_CASE("an env spec from an ABI 1.0 peer has no demo count; a 1.1 one keeps it", "[sdk][abi]") {
+  siglab::sdk::EnvSpec spec;
+  spec.obs_dim = 2;
+  spec.act_dim = 1;
+  spec.horizon = 10;
+  spec.act_low = {-1.0f};
+  spec.act_high = {1.0f};
+  spec.demo_episodes = 50;
+  siglab_env_spec view = spec.view();
+  CHECK(siglab::sdk::EnvSpec::from_view(view).demo_episodes == 50);
+  // A 1.0 struct ends after control_dt: the field is not read even if the memory holds a value.
+  view.struct_size = static_cast<uint32_t>(offsetof(siglab_env_spec, control_dt) + sizeof(double));
+  const siglab::sdk::EnvSpec old = siglab::sdk::EnvSpec::from_view(view);
+  CHECK(old.demo_episodes == 0);
+  CHECK(old.obs_dim == 2);
 }

@@ -28,7 +28,7 @@ extern "C" {
 /* ABI version: major breaks (the host refuses a different major), minor appends fields/functions.
  * Encoded as (major << 16) | minor in every abi_version field. */
 #define SIGLAB_ABI_VERSION_MAJOR 1u
-#define SIGLAB_ABI_VERSION_MINOR 0u
+#define SIGLAB_ABI_VERSION_MINOR 1u
 #define SIGLAB_ABI_VERSION ((SIGLAB_ABI_VERSION_MAJOR << 16) | SIGLAB_ABI_VERSION_MINOR)
 #define SIGLAB_ABI_MAJOR(v) ((uint32_t)(v) >> 16)
 #define SIGLAB_ABI_MINOR(v) ((uint32_t)(v)&0xffffu)
@@ -93,6 +93,10 @@ typedef struct siglab_env_spec {
   const uint8_t* level_terminal; /* (reward_level_count) 1 if that level ends the episode */
   const uint8_t* level_success;  /* (reward_level_count) 1 if that level is the task's success */
   double control_dt;             /* seconds of simulated time per env.step; 0 if not physical */
+  /* ABI 1.1 */
+  uint32_t demo_episodes;        /* the task's default count of demonstrator episodes for
+                                    algorithms that want demos (0: none declared; the host then
+                                    takes 20); trainer.demo_episodes overrides it */
 } siglab_env_spec;
 
 /* Arguments of every create call. Caller-owned; valid during the call only (copy what you keep). */

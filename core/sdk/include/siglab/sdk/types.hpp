@@ -3,6 +3,7 @@
 
 #include <siglab/abi/plugin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -35,6 +36,7 @@ struct EnvSpec {
   std::vector<uint8_t> level_success;    // (levels) 1 if that level is success
   bool has_demonstrator = false;
   double control_dt = 0.0;
+  uint32_t demo_episodes = 0;  // the task's default demonstrator episodes (0: none declared)
 
   // A C view whose pointers stay valid while this object lives.
   siglab_env_spec view() const {
@@ -51,6 +53,7 @@ struct EnvSpec {
     s.level_terminal = level_terminal.data();
     s.level_success = level_success.data();
     s.control_dt = control_dt;
+    s.demo_episodes = demo_episodes;
     return s;
   }
 
@@ -70,6 +73,9 @@ struct EnvSpec {
     e.level_success.resize(e.reward_levels.size(), 0);
     e.has_demonstrator = s.has_demonstrator != 0;
     e.control_dt = s.control_dt;
+    // ABI 1.1: a spec written by a 1.0 plugin ends before the field.
+    if (s.struct_size >= offsetof(siglab_env_spec, demo_episodes) + sizeof(s.demo_episodes))
+      e.demo_episodes = s.demo_episodes;
     return e;
   }
 };
