@@ -37,3 +37,9 @@ if(TARGET siglab_pendulum)
   target_compile_definitions(siglab_pendulum_check PRIVATE SIGLAB_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}")
   add_dependencies(siglab_pendulum_check siglab_pendulum)
 endif()
+
+# GQE, OEFD and CQL update rates (and SAC beside them at the same sizes).
+if(TARGET siglab_gqe_core AND TARGET siglab_oefd_core AND TARGET siglab_cql_core)
+  add_executable(siglab_algorithms_bench algorithms_bench.cpp)
+  target_link_libraries(siglab_algorithms_bench PRIVATE siglab_gqe_core siglab_oefd_core siglab_cql_core)
+endif()
