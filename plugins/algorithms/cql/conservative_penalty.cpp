@@ -17,15 +17,22 @@ double conservative_penalty(nn::QFunction& q, nn::QWorkspace& ws, const PenaltyI
   double lse_sum = 0.0, data_sum = 0.0;
   for (int i = 0; i < n; ++i) {
     // A stable logsumexp of v/T over the 3N values of state i; its gradient is their softmax.
+    // d holds v/T, then exp(v/T - top), then the gradient.
     double top = -INFINITY;
-    for (int j = 0; j < k; ++j) top = std::max(top, double(values(0, j * n + i) + in.offset(0, j * n + i)) / temperature);
-    double total = 0.0;
-    for (int j = 0; j < k; ++j) total += std::exp(double(values(0, j * n + i) + in.offset(0, j * n + i)) / temperature - top);
-    lse_sum += temperature * (top + std::log(total));
     for (int j = 0; j < k; ++j) {
-      const double p = std::exp(double(values(0, j * n + i) + in.offset(0, j * n + i)) / temperature - top) / total;
-      d(0, j * n + i) = static_cast<float>(weight * p * inv_n);
+      const int c = j * n + i;
+      d(0, c) = (values(0, c) + in.offset(0, c)) / temperature;
+      top = std::max(top, double(d(0, c)));
     }
+    double total = 0.0;
+    for (int j = 0; j < k; ++j) {
+      const int c = j * n + i;
+      d(0, c) = static_cast<float>(std::exp(d(0, c) - top));
+      total += d(0, c);
+    }
+    lse_sum += temperature * (top + std::log(total));
+    const double scale = weight * inv_n / total;
+    for (int j = 0; j < k; ++j) d(0, j * n + i) = static_cast<float>(d(0, j * n + i) * scale);
     data_sum += values(0, k * n + i);
     d(0, k * n + i) = static_cast<float>(-weight * inv_n);
   }

@@ -78,12 +78,13 @@ void Cql::build_input(const siglab_batch& b) {
     for (int d = 0; d < act_dim_; ++d) act(d, c) = static_cast<float>(rng_.uniform(-1.0, 1.0));
   offset.leftCols(block).setConstant(static_cast<float>(act_dim_ * std::log(2.0)));
 
-  // Blocks 1 and 2: policy samples at s and at s' (log-probs detached), valued at s.
+  // Blocks 1 and 2: policy samples at s (block 1's states themselves) and at s' (tiled), their
+  // log-probs detached; both are valued at s.
+  tiled_.resize(obs_dim_, block);
+  for (int r = 0; r < N; ++r) tiled_.map().middleCols(r * n, n) = s_next;
+  const nn::ConstMatMap at_s = nn::map_of(static_cast<const float*>(obs_.data()) + std::size_t(block) * obs_.ld(), obs_dim_, block, obs_.ld());
   for (int blk = 1; blk <= 2; ++blk) {
-    tiled_.resize(obs_dim_, block);
-    nn::MatMap tiled = tiled_.map();
-    for (int r = 0; r < N; ++r) tiled.middleCols(r * n, n) = blk == 1 ? s : s_next;
-    sample_policy(policy_ws_, tiled_.cmap(), policy_head_);
+    sample_policy(policy_ws_, blk == 1 ? at_s : tiled_.cmap(), policy_head_);
     act.middleCols(blk * block, block) = policy_head_.action();
     offset.middleCols(blk * block, block) = -policy_head_.log_prob();
   }

@@ -43,12 +43,9 @@ sdk::AlgorithmInfo Gqe::info() const {
 
 void Gqe::compute_target(const siglab_batch& b) {
   const int rows = static_cast<int>(b.n * b.seq_len);
-  // The soft value of every step's next state; invalid steps (zeros) are computed and ignored,
-  // which costs less than gathering the valid ones.
-  const nn::ConstMatMap next_obs = nn::batch_view(b.next_obs, obs_dim_, rows);
-  sample_policy(actor_ws_, next_obs, head_);
-  next_value_.resize(1, rows);
-  next_value_.map() = critics_.target_min(next_obs, head_.action()) - alpha_ * head_.log_prob();
+  // The soft value of every step's next state. Invalid steps (zeros) are computed too and
+  // ignored by the target: simpler than gathering the valid ones, at the cost of their share.
+  soft_values(nn::batch_view(b.next_obs, obs_dim_, rows));
   y_.resize(1, static_cast<int>(b.n));
   const auto span_of = [rows](const auto* p) { return std::span(p, static_cast<std::size_t>(rows)); };
   rl::lambda_return_target(span_of(b.reward), span_of(b.mask), span_of(b.valid), span_of(next_value_.data()),

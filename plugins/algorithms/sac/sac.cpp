@@ -134,13 +134,16 @@ void Sac::sample_policy(nn::MlpWorkspace& ws, ConstMatMap obs, nn::TanhGaussian&
   head.sample(actor_.forward(ws, obs), rng_);
 }
 
+void Sac::soft_values(ConstMatMap next_obs) {
+  // a' ~ pi(s') with the current actor, then the soft value of the target critics.
+  sample_policy(actor_ws_, next_obs, head_);
+  next_value_.resize(1, static_cast<int>(next_obs.cols()));
+  next_value_.map() = critics_.target_min(next_obs, head_.action()) - alpha_ * head_.log_prob();
+}
+
 void Sac::compute_target(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
-  // a' ~ pi(s') with the current actor, then the soft value of the target critics.
-  const ConstMatMap next_obs = nn::batch_view(b.next_obs, obs_dim_, n);
-  sample_policy(actor_ws_, next_obs, head_);
-  next_value_.resize(1, n);
-  next_value_.map() = critics_.target_min(next_obs, head_.action()) - alpha_ * head_.log_prob();
+  soft_values(nn::batch_view(b.next_obs, obs_dim_, n));
   y_.resize(1, n);
   rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
                     config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
@@ -176,18 +179,17 @@ Sac::ActorLoss Sac::actor_loss(const siglab_batch& b, const ConstMatMap* eps) {
 }
 
 void Sac::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /*timestep*/) {
-  const std::string who = name_of();
   check_batch(b);
   compute_target(b);
 
   const CriticLoss c = critic_loss(b);
   const double penalty = critic_penalty(b);
   if (!std::isfinite(c.loss) || !std::isfinite(penalty))
-    throw Error(SIGLAB_E_NUMERIC, who + ": critic loss diverged (NaN/Inf)");
+    throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": critic loss diverged (NaN/Inf)");
   critics_.step(config_.critic_grad_clip);
 
   const ActorLoss a = actor_loss(b);
-  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, who + ": actor loss diverged (NaN/Inf)");
+  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
   if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
   actor_opt_.step(actor_.params(), actor_.grads());
 

@@ -105,6 +105,9 @@ class Sac : public sdk::Algorithm {
   static nn::ConstMatMap first_steps(const float* rows, int dim, const siglab_batch& b);
   // Samples a ~ pi(obs) into head (actions and log-probabilities), with the given workspace.
   void sample_policy(nn::MlpWorkspace& ws, nn::ConstMatMap obs, nn::TanhGaussian& head);
+  // next_value_ (1 x cols) = min_i Qbar_i(s', a') - alpha log pi(a'|s'), a' ~ pi(s'), for every
+  // column of next_obs: the soft value every SAC-based target bootstraps from.
+  void soft_values(nn::ConstMatMap next_obs);
 
   SacConfig config_;
   int obs_dim_, act_dim_;

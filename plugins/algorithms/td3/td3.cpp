@@ -158,17 +158,16 @@ double Td3::actor_loss(const siglab_batch& b) {
 double Td3::actor_penalty(const siglab_batch* /*demos*/) { return 0.0; }
 
 void Td3::update(const siglab_batch& b, const siglab_batch* demos, int64_t /*timestep*/) {
-  const std::string who = name_of();
   check_batch(b);
   compute_target(b);
   const CriticLoss c = critic_loss(b);
-  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, who + ": critic loss diverged (NaN/Inf)");
+  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": critic loss diverged (NaN/Inf)");
   critics_.step(config_.critic_grad_clip);
   ++updates_;
 
   if (updates_ % config_.policy_delay == 0) {
     const double la = actor_loss(b) + actor_penalty(demos);
-    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, who + ": actor loss diverged (NaN/Inf)");
+    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
     if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
     actor_opt_.step(actor_.params(), actor_.grads());
     nn::soft_update(target_actor_.params(), actor_.params(), config_.tau);
