@@ -28,7 +28,8 @@ void check_abi(const std::string& path, const std::string& what, uint32_t struct
                uint32_t abi_version) {
   if (SIGLAB_ABI_MAJOR(abi_version) != SIGLAB_ABI_VERSION_MAJOR)
     refuse(path, what + " has ABI version " + version_string(abi_version) + ", this siglab needs " +
-                     version_string(SIGLAB_ABI_VERSION) + (SIGLAB_ABI_MAJOR(abi_version) > SIGLAB_ABI_VERSION_MAJOR
+                     std::to_string(SIGLAB_ABI_VERSION_MAJOR) + ".x (it is " + version_string(SIGLAB_ABI_VERSION) +
+                     ")" + (SIGLAB_ABI_MAJOR(abi_version) > SIGLAB_ABI_VERSION_MAJOR
                                                                 ? " (the plugin is newer: upgrade siglab)"
                                                                 : " (the plugin is older: rebuild it)"));
   if (struct_size < needed)

@@ -165,6 +165,20 @@ void ReplayBuffer::sample_into(sdk::Rng& rng, uint32_t n, uint32_t seq_len, Batc
   }
 }
 
+uint32_t ReplayBuffer::sample_distinct_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const {
+  if (size_ == 0) throw std::logic_error("replay buffer: sample from an empty buffer");
+  const size_t m = std::min<size_t>(n, size_);
+  // Floyd: for j in [size - m, size), take a uniform age in [0, j], or j itself if already taken.
+  std::vector<size_t> ages;
+  ages.reserve(m);
+  for (size_t j = size_ - m; j < size_; ++j) {
+    const size_t age = rng.below(j + 1);
+    ages.push_back(std::find(ages.begin(), ages.end(), age) == ages.end() ? age : j);
+  }
+  for (size_t i = 0; i < m; ++i) copy_row(slot_of_age(ages[i]), out, first + uint32_t(i), true);
+  return uint32_t(m);
+}
+
 void ReplayBuffer::sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const {
   if (demo_slots_.empty()) throw std::logic_error("replay buffer: no demonstrations to sample");
   for (uint32_t i = 0; i < n; ++i) copy_row(demo_slots_[rng.below(demo_slots_.size())], out, first + i, true);

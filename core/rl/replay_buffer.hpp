@@ -51,6 +51,9 @@ class ReplayBuffer {
   // Fills rows [first, first + n) of out (already resized) with n uniform samples of seq_len steps.
   // Requires size() > 0.
   void sample_into(sdk::Rng& rng, uint32_t n, uint32_t seq_len, BatchStorage& out, uint32_t first) const;
+  // min(n, size()) different transitions (seq_len 1) into rows [first, ...) of out, uniformly
+  // without replacement (Floyd's algorithm); returns how many. Requires size() > 0.
+  uint32_t sample_distinct_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const;
   // Uniform samples among demonstration transitions only (seq_len 1). Requires demo_count() > 0.
   void sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const;
 

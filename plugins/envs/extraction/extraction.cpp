@@ -52,6 +52,7 @@ sdk::EnvSpec Extraction::spec() const {
   s.has_demonstrator = true;
   s.demo_episodes = 50;  // MCAC's count for this task (algorithms.md)
   s.control_dt = substeps_ * dt_;
+  odekit::bound_tabletop_obs(s, 3);
   return s;
 }
 

@@ -32,6 +32,7 @@ sdk::EnvSpec Navigation::spec() const {
   s.has_demonstrator = true;
   s.demo_episodes = 20;  // MCAC's count for this task (algorithms.md)
   s.control_dt = 0.0;  // not a physical time step
+  s.bound_obs(0, 2, 0.0f, 1.0f);  // the box, as (x/180, y/150): the state is clamped into it
   return s;
 }
 

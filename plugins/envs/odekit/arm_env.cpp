@@ -25,6 +25,11 @@ siglab::sdk::EnvSpec ArmEnv::spec() const {
   s.has_demonstrator = true;
   s.demo_episodes = 100;  // MCAC's count for this task (algorithms.md)
   s.control_dt = config_.substeps * config_.dt;
+  // Proprio (the last 32): cos(q) and sin(q), then after q' (7) and the eef position (3) its
+  // quaternion; the object part before it and the rest are left unbounded.
+  const uint32_t proprio = obs_dim_ - 32;
+  s.bound_obs(proprio, 14, -1.0f, 1.0f);
+  s.bound_obs(proprio + 24, 4, -1.0f, 1.0f);
   return s;
 }
 

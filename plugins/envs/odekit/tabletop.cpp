@@ -37,4 +37,8 @@ Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi) {
   return {std::clamp(v[0], lo[0], hi[0]), std::clamp(v[1], lo[1], hi[1]), std::clamp(v[2], lo[2], hi[2])};
 }
 
+void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks) {
+  for (uint32_t b = 0; b < blocks; ++b) spec.bound_obs(6 + 7 * b + 3, 4, -1.0f, 1.0f);
+}
+
 }  // namespace odekit

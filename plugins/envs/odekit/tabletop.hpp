@@ -6,6 +6,8 @@
 
 #include "odekit/gripper.hpp"
 
+#include <siglab/sdk/types.hpp>
+
 #include <span>
 
 namespace odekit {
@@ -24,6 +26,10 @@ void run_control_step(World& world, Gripper& gripper, const Vec3& from, const Ve
 // the palm does not turn; fingers are closing travel in m), then [x, y, z, qw, qx, qy, qz] of each
 // block in the world frame. out.size() must be 6 + 7 * blocks.size().
 void write_tabletop_obs(const Gripper& gripper, std::span<const Box> blocks, std::span<float> out);
+
+// The bounds of that layout the physics guarantees: each block's quaternion entries in [-1, 1];
+// positions are left unbounded.
+void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks);
 
 // Clips v to [lo, hi] per coordinate.
 Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi);

@@ -33,6 +33,8 @@ class Pendulum final : public siglab::sdk::Env {
     s.act_low = {-kMaxTorque};
     s.act_high = {kMaxTorque};
     s.control_dt = kDt;
+    s.bound_obs(0, 2, -1.0f, 1.0f);  // cos, sin
+    s.bound_obs(2, 1, -float(kMaxSpeed), float(kMaxSpeed));
     return s;
   }
 

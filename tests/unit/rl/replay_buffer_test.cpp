@@ -109,3 +109,21 @@ TEST_CASE("a 1M-transition buffer for a 42-dim task costs what its floats cost, 
   CHECK(double(b.bytes_allocated()) >= floats_bytes);
   CHECK(double(b.bytes_allocated()) / floats_bytes < 1.10);
 }
+
+TEST_CASE("sample_distinct_into draws different transitions, all of them when asked for more", "[replay]") {
+  ReplayBuffer b(1, 1, 100);
+  add_episode(b, 1, 40, false);
+  BatchStorage s;
+  s.resize(50, 1, 1, 1);
+  siglab::sdk::Rng rng(3);
+  std::set<float> all;
+  for (int round = 0; round < 20; ++round) {
+    CHECK(b.sample_distinct_into(rng, 30, s, 0) == 30);
+    std::set<float> seen(s.obs.begin(), s.obs.begin() + 30);
+    CHECK(seen.size() == 30);  // no repeats within a batch
+    all.insert(seen.begin(), seen.end());
+  }
+  CHECK(all.size() == 40);  // and every transition can be drawn
+  CHECK(b.sample_distinct_into(rng, 50, s, 0) == 40);
+  CHECK(std::set<float>(s.obs.begin(), s.obs.begin() + 40).size() == 40);
+}

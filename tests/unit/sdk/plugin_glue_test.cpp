@@ -175,3 +175,30 @@ TEST_CASE("an env spec from an ABI 1.0 peer has no demo count; a 1.1 one keeps i
   CHECK(old.demo_episodes == 0);
   CHECK(old.obs_dim == 2);
 }
+
+TEST_CASE("an env spec from an ABI 1.1 peer has no observation bounds; a 1.2 one keeps them", "[sdk][abi]") {
+  siglab::sdk::EnvSpec spec;
+  spec.obs_dim = 3;
+  spec.act_dim = 1;
+  spec.act_low = {-1.0f};
+  spec.act_high = {1.0f};
+  spec.bound_obs(1, 2, -1.0f, 1.0f);
+  REQUIRE(spec.has_obs_bounds());
+  CHECK(spec.obs_low[0] == -std::numeric_limits<float>::infinity());
+  CHECK(spec.obs_high[2] == 1.0f);
+  CHECK_THROWS(spec.bound_obs(2, 2, 0.0f, 1.0f));  // past obs_dim
+  siglab_env_spec view = spec.view();
+  const auto now = siglab::sdk::EnvSpec::from_view(view);
+  CHECK(now.obs_low == spec.obs_low);
+  CHECK(now.obs_high == spec.obs_high);
+  // A 1.1 struct ends after demo_episodes: the pointers are not read even if the memory holds them.
+  view.struct_size = static_cast<uint32_t>(offsetof(siglab_env_spec, demo_episodes) + sizeof(uint32_t));
+  const auto old = siglab::sdk::EnvSpec::from_view(view);
+  CHECK_FALSE(old.has_obs_bounds());
+  CHECK(old.obs_dim == 3);
+  // A spec without bounds gives NULL pointers.
+  siglab::sdk::EnvSpec none;
+  none.obs_dim = 2;
+  CHECK(none.view().obs_low == nullptr);
+  CHECK(none.view().obs_high == nullptr);
+}

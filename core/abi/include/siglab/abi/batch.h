@@ -41,6 +41,10 @@ typedef struct siglab_sampler {
   void* context;
   siglab_status (*sample)(void* context, uint32_t n, uint32_t seq_len, siglab_batch* out);
   uint64_t (*size)(void* context); /* transitions currently stored */
+  /* ABI 1.2: like sample with seq_len 1, but n different transitions (drawn without replacement);
+   * min(n, size) of them when the buffer holds fewer. May be NULL (a 1.1 host): callers then fall
+   * back to sample. */
+  siglab_status (*sample_distinct)(void* context, uint32_t n, siglab_batch* out);
 } siglab_sampler;
 
 /* Host callback: the algorithm's current policy, for generators that roll it out in a model.

@@ -28,7 +28,7 @@ extern "C" {
 /* ABI version: major breaks (the host refuses a different major), minor appends fields/functions.
  * Encoded as (major << 16) | minor in every abi_version field. */
 #define SIGLAB_ABI_VERSION_MAJOR 1u
-#define SIGLAB_ABI_VERSION_MINOR 1u
+#define SIGLAB_ABI_VERSION_MINOR 2u
 #define SIGLAB_ABI_VERSION ((SIGLAB_ABI_VERSION_MAJOR << 16) | SIGLAB_ABI_VERSION_MINOR)
 #define SIGLAB_ABI_MAJOR(v) ((uint32_t)(v) >> 16)
 #define SIGLAB_ABI_MINOR(v) ((uint32_t)(v)&0xffffu)
@@ -97,6 +97,11 @@ typedef struct siglab_env_spec {
   uint32_t demo_episodes;        /* the task's default count of demonstrator episodes for
                                     algorithms that want demos (0: none declared; the host then
                                     takes 20); trainer.demo_episodes overrides it */
+  /* ABI 1.2 */
+  const float* obs_low;          /* (obs_dim) smallest value each observation entry can take, or
+                                    NULL: no bounds declared. -INFINITY / INFINITY for an entry
+                                    without one. Generators keep imagined states inside them. */
+  const float* obs_high;         /* (obs_dim) largest value, or NULL (both or neither) */
 } siglab_env_spec;
 
 /* Arguments of every create call. Caller-owned; valid during the call only (copy what you keep). */

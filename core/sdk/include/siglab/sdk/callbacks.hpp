@@ -20,6 +20,17 @@ class Sampler {
     check_host(s_->sample(s_->context, n, seq_len, &b), "sampler.sample");
     return b;
   }
+  // min(n, size()) different transitions (seq_len 1). A host older than ABI 1.2 has no such
+  // call: the batch then comes from sample() and may repeat rows.
+  siglab_batch sample_distinct(uint32_t n) const {
+    if (s_->struct_size < offsetof(siglab_sampler, sample_distinct) + sizeof(s_->sample_distinct) ||
+        s_->sample_distinct == nullptr)
+      return sample(n);
+    siglab_batch b{};
+    b.struct_size = sizeof(b);
+    check_host(s_->sample_distinct(s_->context, n, &b), "sampler.sample_distinct");
+    return b;
+  }
   uint64_t size() const { return s_->size(s_->context); }
 
  private:

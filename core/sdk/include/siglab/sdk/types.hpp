@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,24 @@ struct EnvSpec {
   bool has_demonstrator = false;
   double control_dt = 0.0;
   uint32_t demo_episodes = 0;  // the task's default demonstrator episodes (0: none declared)
+  // (obs_dim each, or both empty: no bounds declared) the world's range of every observation
+  // entry; +-infinity for an unbounded one. ABI 1.2.
+  std::vector<float> obs_low, obs_high;
+
+  bool has_obs_bounds() const { return !obs_low.empty() && obs_low.size() == obs_high.size(); }
+  // Declares entries [first, first + count) to lie in [lo, hi]; entries never declared stay
+  // unbounded (+-infinity). Call after setting obs_dim.
+  void bound_obs(uint32_t first, uint32_t count, float lo, float hi) {
+    if (obs_low.size() != obs_dim) {
+      obs_low.assign(obs_dim, -std::numeric_limits<float>::infinity());
+      obs_high.assign(obs_dim, std::numeric_limits<float>::infinity());
+    }
+    if (first > obs_dim || count > obs_dim - first) throw std::out_of_range("bound_obs: entries past obs_dim");
+    for (uint32_t i = first; i < first + count; ++i) {
+      obs_low[i] = lo;
+      obs_high[i] = hi;
+    }
+  }
 
   // A C view whose pointers stay valid while this object lives.
   siglab_env_spec view() const {
@@ -54,6 +73,8 @@ struct EnvSpec {
     s.level_success = level_success.data();
     s.control_dt = control_dt;
     s.demo_episodes = demo_episodes;
+    s.obs_low = has_obs_bounds() ? obs_low.data() : nullptr;
+    s.obs_high = has_obs_bounds() ? obs_high.data() : nullptr;
     return s;
   }
 
@@ -76,6 +97,11 @@ struct EnvSpec {
     // ABI 1.1: a spec written by a 1.0 plugin ends before the field.
     if (s.struct_size >= offsetof(siglab_env_spec, demo_episodes) + sizeof(s.demo_episodes))
       e.demo_episodes = s.demo_episodes;
+    // ABI 1.2: observation bounds, both or neither.
+    if (s.struct_size >= offsetof(siglab_env_spec, obs_high) + sizeof(s.obs_high) && s.obs_low && s.obs_high) {
+      e.obs_low.assign(s.obs_low, s.obs_low + s.obs_dim);
+      e.obs_high.assign(s.obs_high, s.obs_high + s.obs_dim);
+    }
     return e;
   }
 };
@@ -100,7 +126,7 @@ struct Advice {
   uint32_t horizon = 0;
   float sample_ratio = 0.0f;
   bool switch_ready = false;
-  double model_loss = 0.0;
+  double model_loss = std::numeric_limits<double>::quiet_NaN();  // NaN: no model loss yet
   double loss_mean = 0.0;
   double loss_std = 0.0;
 };
