@@ -39,6 +39,18 @@ siglab_status sample_cb(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* o
 }
 uint64_t size_cb(void* ctx) { return static_cast<SamplerContext*>(ctx)->buffer->size(); }
 
+siglab_status sample_distinct_cb(void* ctx, uint32_t n, siglab_batch* out) {
+  auto* c = static_cast<SamplerContext*>(ctx);
+  if (c->buffer->size() == 0 || out == nullptr || n == 0) return SIGLAB_E_BAD_STATE;
+  const uint32_t m = uint32_t(std::min<uint64_t>(n, c->buffer->size()));
+  c->storage.resize(m, 1, c->buffer->obs_dim(), c->buffer->act_dim());
+  c->buffer->sample_distinct_into(*c->rng, m, c->storage, 0);
+  const uint32_t caller_size = out->struct_size;
+  sdk::write_sized(out, c->storage.view());
+  out->struct_size = caller_size;
+  return SIGLAB_OK;
+}
+
 struct PolicyContext {
   plugin::AlgorithmInstance* algorithm;
   std::string error;  // the algorithm's message when a generator's policy call failed
@@ -138,8 +150,8 @@ struct Trainer::State {
     real_sampler_ctx = {&real, &rng, {}};
     start_sampler_ctx = {&real, &rng, {}};
     sink_ctx = {&imagined, 0};
-    real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb};
-    start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb};
+    real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
+    start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
     policy_ctx = {&parts.algorithm, {}};
     policy = {sizeof(siglab_policy), &policy_ctx, &policy_cb};
     sink = {sizeof(siglab_transition_sink), &sink_ctx, &append_cb};
@@ -354,9 +366,12 @@ struct Trainer::State {
         break;
       }
       if (schedule.interacts()) interact(t);
-      run_generator(t);
+      // The generator starts with the policy's updates (spec/sig.md amendments): before them its
+      // models would fit a handful of transitions and l0 would measure that, not the task.
+      const bool policy_updates = info.batch_size > 0 && int64_t(real.size()) >= min_real;
+      if (policy_updates) run_generator(t);
       maybe_switch(t);
-      if (info.batch_size > 0 && int64_t(real.size()) >= min_real) {
+      if (policy_updates) {
         const auto t0 = Clock::now();
         update(t, parts.generator != nullptr);
         period_update_s += seconds_since(t0);

@@ -4,7 +4,9 @@ add_library(siglab_sig_core STATIC
   sig_config.cpp
   standardizer.cpp
   ssg.cpp
+  reward_model.cpp
   reward_filter.cpp
+  holdout.cpp
   loss_stats.cpp
   sii.cpp
   imagination.cpp

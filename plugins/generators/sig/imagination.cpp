@@ -14,12 +14,31 @@ bool finite(const float* x, int n) {
 }
 }  // namespace
 
+void Imaginer::set_bounds(std::vector<float> low, std::vector<float> high, BoundsPolicy policy) {
+  const bool valid = low.size() == size_t(obs_dim_) && high.size() == size_t(obs_dim_);
+  low_ = valid ? std::move(low) : std::vector<float>{};
+  high_ = valid ? std::move(high) : std::vector<float>{};
+  bounds_ = valid ? policy : BoundsPolicy::off;
+}
+
+bool Imaginer::keep_in_bounds(float* s, ImagineCounts& c) const {
+  if (bounds_ == BoundsPolicy::off) return true;
+  bool outside = false;
+  for (int i = 0; i < obs_dim_; ++i) outside = outside || s[i] < low_[size_t(i)] || s[i] > high_[size_t(i)];
+  if (!outside) return true;
+  if (bounds_ == BoundsPolicy::cut) return false;
+  for (int i = 0; i < obs_dim_; ++i) s[i] = std::clamp(s[i], low_[size_t(i)], high_[size_t(i)]);
+  ++c.clipped_steps;
+  return true;
+}
+
 void Imaginer::reserve(uint32_t b, uint32_t horizon) {
   const size_t rows = size_t(b) * horizon;
   // resize never shrinks capacity: the steady state allocates nothing.
   obs_.resize(rows * obs_dim_);
   act_.resize(rows * act_dim_);
   reward_.resize(rows);
+  level_.resize(rows);
   next_obs_.resize(rows * obs_dim_);
   mask_.resize(rows);
   mc_return_.assign(horizon, std::numeric_limits<float>::quiet_NaN());
@@ -31,7 +50,7 @@ void Imaginer::reserve(uint32_t b, uint32_t horizon) {
   step_obs_.resize(size_t(b) * obs_dim_);
   step_act_.resize(size_t(b) * act_dim_);
   step_next_.resize(size_t(b) * obs_dim_);
-  step_reward_.resize(b);
+  in_bounds_.resize(b);
   active_.resize(b);
   still_.clear();
 }
@@ -39,6 +58,7 @@ void Imaginer::reserve(uint32_t b, uint32_t horizon) {
 ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* starts, uint32_t b, uint32_t horizon,
                             const sdk::Policy& policy, const sdk::TransitionSink& sink) {
   ImagineCounts c;
+  level_steps_.assign(filter.level_count(), 0);
   if (b == 0 || horizon == 0) return c;
   reserve(b, horizon);
   std::copy_n(starts, size_t(b) * obs_dim_, cur_.begin());
@@ -46,11 +66,15 @@ ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* s
   size_t m = b;
 
   for (uint32_t k = 0; k < horizon && m > 0; ++k) {
-    // One batched step of the active trajectories: a ~ pi(s), s' = f(s, a), r = h(s').
+    // One batched step of the active trajectories: a ~ pi(s), s' = f(s, a) kept inside the
+    // world's bounds, r = h(s').
     for (size_t p = 0; p < m; ++p)
       std::copy_n(&cur_[size_t(active_[p]) * obs_dim_], obs_dim_, &step_obs_[p * obs_dim_]);
     policy.act(step_obs_.data(), uint32_t(m), uint32_t(obs_dim_), false, step_act_.data(), uint32_t(act_dim_));
     ssg.predict_next(step_obs_.data(), step_act_.data(), int(m), step_next_.data());
+    for (size_t p = 0; p < m; ++p) in_bounds_[p] = keep_in_bounds(&step_next_[p * obs_dim_], c);
+    const int outs = ssg.reward_outputs();
+    step_reward_.resize(m * size_t(outs));
     ssg.predict_reward(step_next_.data(), int(m), step_reward_.data());
 
     still_.clear();
@@ -63,7 +87,17 @@ ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* s
         ++c.rejected_nonfinite;
         continue;
       }
-      const FilteredReward r = filter.apply(step_reward_[p]);
+      if (!in_bounds_[p]) {
+        // Cut at the bounds: keep the steps before, as the option truncate does for rewards.
+        if (length_[i] == 0) {
+          dropped_[i] = 1;
+          ++c.rejected_out_of_bounds;
+        } else {
+          ++c.truncated_out_of_bounds;
+        }
+        continue;
+      }
+      const FilteredReward r = filter.apply(&step_reward_[p * size_t(outs)]);
       if (!r.certain) {
         // The paper skips the whole round; the option keeps the steps before this one.
         if (uncertain_ == UncertainPolicy::discard || length_[i] == 0) {
@@ -79,6 +113,7 @@ ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* s
       std::copy_n(a, act_dim_, &act_[row * act_dim_]);
       std::copy_n(s2, obs_dim_, &next_obs_[row * obs_dim_]);
       reward_[row] = r.reward;
+      level_[row] = r.level;
       mask_[row] = r.terminal ? 0.0f : 1.0f;
       ++length_[i];
       if (r.terminal) {
@@ -113,6 +148,8 @@ ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* s
     sink.append(t);
     ++c.trajectories;
     c.transitions += t.n;
+    for (uint32_t k = 0; k < t.n; ++k)
+      if (level_[row + k] >= 0) ++level_steps_[size_t(level_[row + k])];
   }
   return c;
 }

@@ -6,6 +6,7 @@
 // the event l0.
 #pragma once
 
+#include "holdout.hpp"
 #include "imagination.hpp"
 #include "reward_filter.hpp"
 #include "sig_config.hpp"
@@ -56,6 +57,9 @@ class Sig final : public sdk::Generator {
   int64_t updates_ = 0;
   uint32_t pending_ = 0;  // timesteps since the last imagination batch
   std::vector<float> starts_;
+  Holdout holdout_;
+  LevelKeys keys_;
+  std::vector<float> levels_;  // the task's reward levels (the l0 event names them)
 };
 
 }  // namespace siglab::sig

@@ -16,7 +16,12 @@ const char* const kSigConfigSchema = R"json({
     "avm": {"type": "boolean", "default": true, "description": "false: the w/o AVM ablation (L_SA = L_S)"},
     "standardize_delta": {"type": "boolean", "default": true, "description": "SIM's net predicts s' - s in units of its running mean/std (a fixed affine map inside f; the losses are unchanged)"},
     "std_floor": {"type": "number", "default": 0.001, "minimum": 0, "description": "smallest std the running input standardiser divides by"},
-    "eps0": {"type": "number", "default": 0.01, "minimum": 0, "description": "reward filter half-width around each reward level (eq. 8)"},
+    "rim": {"type": "string", "enum": ["levels", "l1"], "default": "levels", "description": "RIM: a classifier over the task's reward levels (class-weighted cross-entropy, sees rare goal and collision steps), or l1, the paper's regression (on sparse tasks it fits the median level and never labels a rare one)"},
+    "rim_weights": {"type": "string", "enum": ["balanced", "sqrt", "none"], "default": "balanced", "description": "levels: class weights of RIM's cross-entropy from the label counts so far: balanced total / (levels seen x count), its square root, or none"},
+    "rim_confidence": {"type": "number", "default": 0.9, "minimum": 0, "maximum": 1, "description": "levels: an imagined step is labelled only when its most probable level has at least this probability; otherwise it is uncertain"},
+    "eps0": {"type": "number", "default": 0.01, "minimum": 0, "description": "l1: reward filter half-width around each reward level (eq. 8)"},
+    "holdout": {"type": "number", "default": 0.1, "minimum": 0, "maximum": 0.5, "description": "share of real transitions (by a hash of their contents) SSG never trains on; RIM's recall and precision per level are measured on them"},
+    "obs_bounds": {"type": "string", "enum": ["clip", "cut", "off"], "default": "clip", "description": "an imagined state outside the env's declared observation bounds is clamped into them, ends its trajectory there, or is left as it is"},
     "uncertain": {"type": "string", "enum": ["discard", "truncate"], "default": "discard", "description": "an uncertain reward drops the whole imagined trajectory (paper) or keeps the steps before it"},
     "r_max": {"type": "number", "default": 0.125, "minimum": 0, "maximum": 1, "description": "largest imagined share of a policy batch (table 1)"},
     "eps": {"type": "number", "default": 0.5, "minimum": 0, "description": "switch threshold on mu_t (table 1)"},
@@ -39,7 +44,14 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   c.use_avm = r.get("avm", c.use_avm);
   c.std_floor = r.get("std_floor", c.std_floor);
   c.standardize_delta = r.get("standardize_delta", c.standardize_delta);
+  c.rim = r.choice("rim", c.rim, {{"levels", RimKind::levels}, {"l1", RimKind::l1}});
+  c.rim_weights = r.choice("rim_weights", c.rim_weights,
+                           {{"balanced", RimWeights::balanced}, {"sqrt", RimWeights::sqrt}, {"none", RimWeights::none}});
+  c.rim_confidence = r.get("rim_confidence", c.rim_confidence);
   c.eps0 = r.get("eps0", c.eps0);
+  c.holdout = r.get("holdout", c.holdout);
+  c.obs_bounds = r.choice("obs_bounds", c.obs_bounds,
+                          {{"clip", BoundsPolicy::clip}, {"cut", BoundsPolicy::cut}, {"off", BoundsPolicy::off}});
   c.uncertain = r.choice("uncertain", c.uncertain,
                          {{"discard", UncertainPolicy::discard}, {"truncate", UncertainPolicy::truncate}});
   c.r_max = r.get("r_max", c.r_max);
@@ -53,6 +65,8 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   r.require(c.batch_size >= 1, "batch_size must be >= 1");
   r.require(c.std_floor >= 0, "std_floor must be >= 0");
   r.require(c.eps0 >= 0, "eps0 must be >= 0");
+  r.require(c.rim_confidence >= 0 && c.rim_confidence <= 1, "rim_confidence must be in [0, 1]");
+  r.require(c.holdout >= 0 && c.holdout <= 0.5f, "holdout must be in [0, 0.5]");
   r.require(c.r_max >= 0 && c.r_max <= 1, "r_max must be in [0, 1]");
   r.require(c.eps >= 0 && c.tau >= 0, "eps and tau must be >= 0");
   r.require(c.k_consecutive >= 1, "k_consecutive must be >= 1");

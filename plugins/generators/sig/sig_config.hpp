@@ -2,6 +2,8 @@
 // paper's values (table 1 varies r_max, eps and tau by task: experiments/paper/*.json set them).
 #pragma once
 
+#include "reward_model.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -15,6 +17,13 @@ enum class UncertainPolicy {
   truncate  // option: keep the steps before the uncertain one
 };
 
+// What an imagined state outside the observation bounds the env declares becomes.
+enum class BoundsPolicy {
+  clip,  // each entry clamped into [obs_low, obs_high] (the tasks clamp their own states so too)
+  cut,   // the trajectory ends before that step (dropped if it is the first)
+  off    // no check
+};
+
 struct SigConfig {
   // SSG: SIM f(s,a), AVM g(s,s'), RIM h(s'). "3 fully connected layers with 256 hidden units"
   // (paper, appendix A) read as three Linear layers, in -> 256 -> 256 -> out, like the SAC nets.
@@ -25,9 +34,14 @@ struct SigConfig {
   float std_floor = 1e-3f;    // smallest std the input standardiser divides by
   bool standardize_delta = true;  // SIM's output in units of the running std of s' - s (ssg.hpp)
 
-  // Reward filter (eq. 8) over the task's reward levels.
-  float eps0 = 0.01f;
+  // RIM and the reward filter (eq. 8) over the task's reward levels.
+  RimKind rim = RimKind::levels;  // reward_model.hpp; l1 is the paper's
+  RimWeights rim_weights = RimWeights::balanced;  // levels: class weights in the cross-entropy
+  float rim_confidence = 0.9f;    // levels: probability the top level needs to label a step
+  float eps0 = 0.01f;             // l1: half-width of eq. 8
   UncertainPolicy uncertain = UncertainPolicy::discard;
+  float holdout = 0.1f;           // share of real transitions SSG never trains on (RIM's recall/precision)
+  BoundsPolicy obs_bounds = BoundsPolicy::clip;
 
   // SII (eqs. 11-14).
   float r_max = 0.125f;     // table 1; Navigation's value as the default

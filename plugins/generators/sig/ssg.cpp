@@ -46,10 +46,15 @@ Ssg::Ssg(const SsgOptions& options, int obs_dim, int act_dim, sdk::Rng& rng)
   if (obs_dim <= 0 || act_dim <= 0) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "sig: obs_dim and act_dim must be > 0");
   sim_ = make_net(obs_dim + act_dim, options.hidden, obs_dim, nn::Activation::identity, rng);
   avm_ = make_net(2 * obs_dim, options.hidden, act_dim, nn::Activation::tanh, rng);
-  rim_ = make_net(obs_dim, options.hidden, 1, nn::Activation::identity, rng);
+  reward_ = RewardModel(RimOptions{options.rim, options.reward_levels, options.hidden, options.rim_lr, options.rim_weights},
+                        obs_dim, rng);
   sim_opt_ = nn::Adam(sim_.params().size(), nn::AdamOptions{options.sim_lr});
   avm_opt_ = nn::Adam(avm_.params().size(), nn::AdamOptions{options.avm_lr});
-  rim_opt_ = nn::Adam(rim_.params().size(), nn::AdamOptions{options.rim_lr});
+}
+
+void Ssg::standardize_next(const float* next_obs, int n) {
+  rim_in_.resize(obs_dim_, n);
+  for (int j = 0; j < n; ++j) obs_norm_.apply(next_obs + size_t(j) * obs_dim_, col(rim_in_, j));
 }
 
 void Ssg::forward_sim(const float* obs, const float* act, int n) {
@@ -115,18 +120,11 @@ SsgLosses Ssg::compute(const float* obs, const float* act, const float* reward, 
     sim_.backward(sim_ws_, d_pred_.cmap(), nn::GradMode::overwrite, nullptr);
   }
 
-  // RIM on the real next state: L_R = |r - h(s')|.
-  rim_in_.resize(obs_dim_, n);
-  for (int j = 0; j < n; ++j) obs_norm_.apply(next_obs + size_t(j) * obs_dim_, col(rim_in_, j));
-  const ConstMatMap r_hat = rim_.forward(rim_ws_, rim_in_.cmap());
-  d_rew_.resize(1, n);
-  for (int j = 0; j < n; ++j) {
-    const double e = double(r_hat(0, j)) - double(reward[j]);
-    L.l_r += std::abs(e);
-    d_rew_.data()[size_t(j) * d_rew_.ld()] = e > 0 ? inv_n : (e < 0 ? -inv_n : 0.0f);
-  }
-  L.l_r /= n;
-  if (gradients) rim_.backward(rim_ws_, d_rew_.cmap(), nn::GradMode::overwrite, nullptr);
+  // RIM on the real next state: L_R = |r - h(s')| (levels: of the top class's level).
+  standardize_next(next_obs, n);
+  const RimLoss R = reward_.compute(rim_in_.cmap(), reward, n, gradients);
+  L.l_r = R.l_r;
+  L.rim_objective = R.objective;
   return L;
 }
 
@@ -147,6 +145,7 @@ SsgLosses Ssg::update(const siglab_batch& b) {
   const int n = int(b.n);
   obs_norm_.observe(b.obs, n);
   act_norm_.observe(b.act, n);
+  reward_.observe_labels(b.reward, n);
   if (options_.standardize_delta) {
     deltas_.resize(size_t(n) * obs_dim_);
     for (size_t k = 0; k < deltas_.size(); ++k) deltas_[k] = b.next_obs[k] - b.obs[k];
@@ -156,7 +155,7 @@ SsgLosses Ssg::update(const siglab_batch& b) {
   if (!std::isfinite(L.l_ssg())) throw sdk::Error(SIGLAB_E_NUMERIC, "sig: SSG loss diverged (NaN/Inf)");
   sim_opt_.step(sim_.params(), sim_.grads());
   if (options_.use_avm) avm_opt_.step(avm_.params(), avm_.grads());
-  rim_opt_.step(rim_.params(), rim_.grads());
+  reward_.step();
   return L;
 }
 
@@ -166,11 +165,9 @@ void Ssg::predict_next(const float* obs, const float* act, int n, float* next_ob
     std::copy_n(col(pred_, j), obs_dim_, next_obs + size_t(j) * obs_dim_);
 }
 
-void Ssg::predict_reward(const float* next_obs, int n, float* reward) {
-  rim_in_.resize(obs_dim_, n);
-  for (int j = 0; j < n; ++j) obs_norm_.apply(next_obs + size_t(j) * obs_dim_, col(rim_in_, j));
-  const ConstMatMap r_hat = rim_.forward(rim_ws_, rim_in_.cmap());
-  for (int j = 0; j < n; ++j) reward[j] = r_hat(0, j);
+void Ssg::predict_reward(const float* next_obs, int n, float* out) {
+  standardize_next(next_obs, n);
+  reward_.predict(rim_in_.cmap(), n, out);
 }
 
 void Ssg::save(nn::ByteWriter& w) {
@@ -179,10 +176,9 @@ void Ssg::save(nn::ByteWriter& w) {
   delta_norm_.save(w);
   nn::save_params(w, sim_);
   nn::save_params(w, avm_);
-  nn::save_params(w, rim_);
   nn::save_adam(w, sim_opt_);
   nn::save_adam(w, avm_opt_);
-  nn::save_adam(w, rim_opt_);
+  reward_.save(w);
 }
 
 void Ssg::load(nn::ByteReader& r) {
@@ -191,10 +187,9 @@ void Ssg::load(nn::ByteReader& r) {
   delta_norm_.load(r);
   nn::load_params(r, sim_);
   nn::load_params(r, avm_);
-  nn::load_params(r, rim_);
   nn::load_adam(r, sim_opt_);
   nn::load_adam(r, avm_opt_);
-  nn::load_adam(r, rim_opt_);
+  reward_.load(r);
 }
 
 }  // namespace siglab::sig

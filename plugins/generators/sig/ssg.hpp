@@ -1,7 +1,8 @@
 // SSG, the self-validating sample generator (paper 4.1, spec/sig.md): three networks
 //   SIM f(s, a)  -> s'_hat = s + unstd_d(net_f(std(s), std(a)))   (residual form)
 //   AVM g(s, s') -> a_hat  = tanh(net_g(std(s), std(s')))  (squashed to the action bounds)
-//   RIM h(s')    -> r_hat  = net_h(std(s'))                (trained on (s_{t+1}, r_t))
+//   RIM h(s')    -> r_hat  = net_h(std(s'))                (trained on (s_{t+1}, r_t)); either the
+//                   paper's L1 regression or a classifier over the reward levels (reward_model.hpp)
 // and their losses on a batch of real transitions, per-sample Euclidean norms averaged:
 //   L_S = ||s' - f(s,a)||,  L_A = ||a - g(s, f(s,a))||,  L_R = |r - h(s')|,
 //   L_SA = L_S + L_A (L_S alone without AVM),  L_ssg = L_SA + L_R.
@@ -13,6 +14,7 @@
 // per step in observation units: without it L_S stalled at 0.025 in sim_learns_test).
 #pragma once
 
+#include "reward_model.hpp"
 #include "standardizer.hpp"
 
 #include "nn/adam.hpp"
@@ -30,10 +32,14 @@ struct SsgOptions {
   bool use_avm = true;
   float std_floor = 1e-3f;
   bool standardize_delta = true;
+  RimKind rim = RimKind::l1;
+  std::vector<float> reward_levels;  // the task's (rim = levels needs them)
+  RimWeights rim_weights = RimWeights::balanced;  // levels: class weights
 };
 
 struct SsgLosses {
   double l_s = 0.0, l_a = 0.0, l_r = 0.0;
+  double rim_objective = 0.0;  // what RIM's gradient is of: L_R (l1) or its cross-entropy (levels)
   double l_sa() const { return l_s + l_a; }
   double l_ssg() const { return l_sa() + l_r; }
 };
@@ -58,12 +64,14 @@ class Ssg {
 
   // s'_hat = f(s, a) for n rows into next_obs (n x obs_dim).
   void predict_next(const float* obs, const float* act, int n, float* next_obs);
-  // r_hat = h(s') for n rows into reward (n).
-  void predict_reward(const float* next_obs, int n, float* reward);
+  // h(s') for n rows into out (n x reward_outputs()): r_hat (l1) or level probabilities (levels).
+  void predict_reward(const float* next_obs, int n, float* out);
+  int reward_outputs() const { return reward_.outputs(); }
 
   nn::Mlp& sim() { return sim_; }
   nn::Mlp& avm() { return avm_; }
-  nn::Mlp& rim() { return rim_; }
+  nn::Mlp& rim() { return reward_.net(); }
+  RewardModel& reward_model() { return reward_; }
   Standardizer& obs_norm() { return obs_norm_; }
   Standardizer& act_norm() { return act_norm_; }
   Standardizer& delta_norm() { return delta_norm_; }  // of s' - s
@@ -74,21 +82,24 @@ class Ssg {
  private:
   // Fills sim_in_ with the standardised [s; a] and runs f, leaving s'_hat in pred_.
   void forward_sim(const float* obs, const float* act, int n);
+  // Fills rim_in_ with the standardised next states.
+  void standardize_next(const float* next_obs, int n);
   SsgLosses compute(const float* obs, const float* act, const float* reward, const float* next_obs, int n,
                     bool gradients);
 
   SsgOptions options_;
   int obs_dim_ = 0, act_dim_ = 0;
   Standardizer obs_norm_, act_norm_, delta_norm_;
-  nn::Mlp sim_, avm_, rim_;
-  nn::Adam sim_opt_, avm_opt_, rim_opt_;
+  nn::Mlp sim_, avm_;
+  RewardModel reward_;
+  nn::Adam sim_opt_, avm_opt_;
 
   // Workspaces, sized on first use and reused (no allocation in steady state).
-  nn::MlpWorkspace sim_ws_, avm_ws_, rim_ws_;
+  nn::MlpWorkspace sim_ws_, avm_ws_;
   nn::Tensor sim_in_, avm_in_, rim_in_;   // standardised network inputs (features x n)
   nn::Tensor pred_;                       // (obs_dim x n) s'_hat
   nn::Tensor d_pred_, d_avm_in_;          // dL/ds'_hat, dL_A/d(AVM input)
-  nn::Tensor d_act_, d_rew_;              // dL_A/da_hat, dL_R/dr_hat
+  nn::Tensor d_act_;                      // dL_A/da_hat
   std::vector<float> deltas_;             // (n x obs_dim) s' - s of the training batch
 };
 

@@ -108,3 +108,70 @@ TEST_CASE("an uncertain reward drops the round (paper) or, as an option, truncat
     CHECK(rig.sink.trajectories[0].reward[2] == Approx(-0.85));
   }
 }
+
+TEST_CASE("imagined states outside the env's observation bounds are clipped, or cut the trajectory",
+          "[sig][imagine][bounds]") {
+  // SIM adds 0.3 to x per step; bounds x in [0, 0.5]: the second step leaves them.
+  sig::Ssg ssg = scripted_ssg(-1.0f, 0.0f);
+  const RewardFilter filter({-1.0f, 0.0f}, {0, 1}, 0.01f);
+  const std::vector<float> low{0.0f, -10.0f}, high{0.5f, 10.0f};
+  SECTION("clip") {
+    Rig rig;
+    Imaginer im(2, 1, UncertainPolicy::discard);
+    im.set_bounds(low, high, sig::BoundsPolicy::clip);
+    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+    CHECK(c.trajectories == 2);
+    CHECK(c.clipped_steps == 2 * 3);  // steps 2-4 of both would leave x <= 0.5
+    for (const auto& t : rig.sink.trajectories)
+      for (size_t k = 0; k < t.reward.size(); ++k) CHECK(t.next_obs[2 * k] <= 0.5f);
+  }
+  SECTION("cut") {
+    Rig rig;
+    Imaginer im(2, 1, UncertainPolicy::discard);
+    im.set_bounds(low, high, sig::BoundsPolicy::cut);
+    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+    CHECK(c.truncated_out_of_bounds == 2);
+    REQUIRE(rig.sink.trajectories.size() == 2);
+    for (const auto& t : rig.sink.trajectories) CHECK(t.reward.size() == 1);  // x = 0.3 only
+  }
+  SECTION("bounds of the wrong size are ignored") {
+    Rig rig;
+    Imaginer im(2, 1, UncertainPolicy::discard);
+    im.set_bounds({0.0f}, {0.5f}, sig::BoundsPolicy::cut);
+    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+    CHECK(c.transitions == 8);
+  }
+}
+
+TEST_CASE("with the levels classifier a predicted terminal level ends the trajectory with mask 0",
+          "[sig][imagine][rim]") {
+  // A levels RIM whose logits say -1 until x' passes 0.75, then the goal (0, terminal).
+  sig::SsgOptions o;
+  o.hidden = {1};
+  o.rim = sig::RimKind::levels;
+  o.reward_levels = {-1.0f, 0.0f};
+  sdk::Rng rng(3);
+  sig::Ssg ssg(o, 2, 1, rng);
+  zero(ssg.sim());
+  ssg.sim().layers()[1].bias(ssg.sim().params().data())(0) = 0.3f;
+  zero(ssg.rim());
+  const auto& l0 = ssg.rim().layers()[0];
+  const auto& l1 = ssg.rim().layers()[1];
+  l0.weight(ssg.rim().params().data())(0, 0) = 1.0f;
+  l0.bias(ssg.rim().params().data())(0) = -0.75f;                  // hidden = relu(x' - 0.75)
+  l1.bias(ssg.rim().params().data())(0) = 5.0f;                    // logit of -1
+  l1.weight(ssg.rim().params().data())(1, 0) = 100.0f;             // logit of the goal grows past 0.75
+  const RewardFilter filter(sig::RimKind::levels, {-1.0f, 0.0f}, {0, 1}, 0.9f);
+  Rig rig;
+  Imaginer im(2, 1, UncertainPolicy::discard);
+  const auto c = im.run(ssg, filter, rig.starts.data(), 2, 10, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+  CHECK(c.terminal == 2);
+  REQUIRE(rig.sink.trajectories.size() == 2);
+  for (const auto& t : rig.sink.trajectories) {
+    // x' = 0.3, 0.6, 0.9: the third step reaches the goal and ends the trajectory.
+    REQUIRE(t.reward.size() == 3);
+    CHECK(t.reward == std::vector<float>{-1.0f, -1.0f, 0.0f});
+    CHECK(t.mask == std::vector<float>{1.0f, 1.0f, 0.0f});
+  }
+  CHECK(im.level_steps() == std::vector<int64_t>{4, 2});
+}

@@ -65,7 +65,8 @@ struct FakeReplay {
               *out = static_cast<FakeReplay*>(c)->sample(n);
               return SIGLAB_OK;
             },
-            [](void* c) -> uint64_t { return static_cast<FakeReplay*>(c)->size(); }};
+            [](void* c) -> uint64_t { return static_cast<FakeReplay*>(c)->size(); },
+            nullptr};  // no sample_distinct, as a 1.1 host: the SDK falls back to sample
   }
 };
 

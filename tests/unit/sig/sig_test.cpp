@@ -58,7 +58,14 @@ TEST_CASE("the schema's defaults are the paper's values and from_json refuses ba
   const auto schema = nlohmann::json::parse(sig::kSigConfigSchema);
   CHECK(schema["properties"]["eps0"]["default"] == 0.01);
   CHECK(schema["properties"]["k_consecutive"]["default"] == 1000);
-  CHECK(schema["properties"].size() == 17);
+  CHECK(schema["properties"].size() == 22);
+  // RIM: the levels classifier by default (docs/results.md measured why), the paper's l1 on request.
+  CHECK(c.rim == sig::RimKind::levels);
+  CHECK(c.rim_confidence == 0.9f);
+  CHECK(c.holdout == 0.1f);
+  CHECK(c.obs_bounds == sig::BoundsPolicy::clip);
+  CHECK(sig::SigConfig::from_json({{"rim", "l1"}}).rim == sig::RimKind::l1);
+  CHECK_THROWS_WITH(sig::SigConfig::from_json({{"rim", "l2"}}), Catch::Contains("rim"));
   CHECK_THROWS_WITH(sig::SigConfig::from_json({{"r_maxx", 0.1}}), Catch::Contains("unknown key"));
   CHECK_THROWS_WITH(sig::SigConfig::from_json({{"uncertain", "skip"}}), Catch::Contains("uncertain"));
   CHECK_THROWS_WITH(sig::SigConfig::from_json({{"r_max", 2}}), Catch::Contains("r_max"));
@@ -92,9 +99,9 @@ TEST_CASE("train, advise and imagine as the trainer calls them", "[sig][generato
   CHECK(a.loss_mean == Approx(gen.sii().mean()));
   for (const char* k : {"sig/mu", "sig/sigma", "sig/h_sig", "sig/r_sig"}) CHECK(host.scalars[k].size() == 1);
 
-  // RIM forced to -1 everywhere: every imagined step is certain and non-terminal.
+  // RIM forced to level 0 (-1) everywhere, p ~ 1: every imagined step is certain and non-terminal.
   for (float& p : gen.ssg().rim().params()) p = 0.0f;
-  gen.ssg().rim().layers().back().bias(gen.ssg().rim().params().data())(0) = -1.0f;
+  gen.ssg().rim().layers().back().bias(gen.ssg().rim().params().data())(0) = 10.0f;
   test::ConstantPolicy policy{{0.5f}};
   test::RecordingSink sink;
   const siglab_policy p = policy.c_api();
@@ -163,4 +170,66 @@ TEST_CASE("the plugin's C table creates a generator from a validated config", "[
   args.config_json = R"({"eps0": -1})";
   CHECK(api->create(&args, &inst) == SIGLAB_E_BAD_CONFIG);
   CHECK_THAT(std::string(err), Catch::Contains("eps0"));
+}
+
+namespace {
+// A FakeReplay sampler that also offers sample_distinct (ABI 1.2), counting its calls.
+struct DistinctCounting {
+  test::FakeReplay* data;
+  int distinct_calls = 0;
+  uint32_t last_n = 0;
+  siglab_sampler c_api() {
+    siglab_sampler s = data->c_api();
+    s.context = this;
+    s.sample = [](void* c, uint32_t n, uint32_t, siglab_batch* out) -> siglab_status {
+      *out = static_cast<DistinctCounting*>(c)->data->sample(n);
+      return SIGLAB_OK;
+    };
+    s.size = [](void* c) -> uint64_t { return static_cast<DistinctCounting*>(c)->data->size(); };
+    s.sample_distinct = [](void* c, uint32_t n, siglab_batch* out) -> siglab_status {
+      auto* self = static_cast<DistinctCounting*>(c);
+      ++self->distinct_calls;
+      self->last_n = n;
+      *out = self->data->sample(n);  // rows 0..n-1 of 64 distinct ones
+      return SIGLAB_OK;
+    };
+    return s;
+  }
+};
+}  // namespace
+
+TEST_CASE("l0 comes from a batch of distinct transitions, and a held-out slice is never trained on",
+          "[sig][generator][holdout]") {
+  test::RecordingHost host;
+  sig::SigConfig c = small_config();
+  c.holdout = 0.25f;
+  sig::Sig gen(c, task_spec(), 5, &host.host);
+  test::FakeReplay data = linear_data();
+  DistinctCounting counting{&data};
+  const siglab_sampler sampler = counting.c_api();
+  for (int t = 1; t <= 10; ++t) gen.train(sdk::Sampler(&sampler), t);
+  CHECK(counting.distinct_calls == 1);  // the first update only
+  CHECK(counting.last_n == 32);
+
+  // The split is by content: the same rows every time, about the configured share of them.
+  sig::Holdout split(0.25f, 2, 1);
+  int held = 0;
+  for (size_t j = 0; j < data.size(); ++j)
+    held += split.held_out(&data.obs[j * 2], &data.act[j], data.reward[j], &data.next_obs[j * 2]);
+  CHECK(held > 4);
+  CHECK(held < 28);
+  // Every level's held-out counts are reported per timestep; with reward -1 everywhere only level
+  // 0 is ever true, and its count over the 10 batches of 32 is the held-out share of them.
+  REQUIRE(host.scalars["sig/level0/heldout"].size() == 10);
+  REQUIRE(host.scalars["sig/level1/heldout"].size() == 10);
+  double truth0 = 0, truth1 = 0;
+  for (double v : host.scalars["sig/level0/heldout"]) truth0 += v;
+  for (double v : host.scalars["sig/level1/heldout"]) truth1 += v;
+  CHECK(truth1 == 0);
+  CHECK(truth0 > 0);
+  CHECK(truth0 < 0.5 * 320);
+  const auto l0 = nlohmann::json::parse(host.events.at(0).second);
+  CHECK(l0["rim"] == "levels");
+  CHECK(l0["levels"] == nlohmann::json::array({-1.0, 0.0}));
+  CHECK(l0["batch"].get<int>() < 32);  // the held-out rows left the first batch
 }
