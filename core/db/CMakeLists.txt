@@ -22,6 +22,7 @@ endfunction()
 set(SIGLAB_DB_SQL_SOURCES)
 siglab_embed_sql(schema_v1_sql ${PROJECT_SOURCE_DIR}/schemas/experiment.sql)
 siglab_embed_sql(migration_002_sweep_sql ${PROJECT_SOURCE_DIR}/schemas/migrations/002_sweep.sql)
+siglab_embed_sql(migration_003_sig_levels_sql ${PROJECT_SOURCE_DIR}/schemas/migrations/003_sig_levels.sql)
 
 add_library(siglab_db STATIC
   experiment_db.cpp

@@ -51,7 +51,14 @@ const std::vector<std::pair<std::string, std::string>> kPublicNames = {
     {"v_avm_ablation", "experiment, algorithm, mcac, env, generator, switch_mode, with_n, with_success, "
                        "with_kappa, with_env_steps_to_threshold, with_env_steps_to_threshold_se, without_n, "
                        "without_success, without_kappa, without_env_steps_to_threshold, "
-                       "without_env_steps_to_threshold_se"},
+                       "without_env_steps_to_threshold_se, with_switch_timestep, with_no_switch, "
+                       "without_switch_timestep, without_no_switch"},
+    {"v_sig_levels", "run_id, timestep, env_steps, level, reward, imagined_share, recall, precision, "
+                     "imagined_per_step, heldout_per_step, predicted_per_step, correct_per_step"},
+    {"v_sig_imagination", "run_id, timestep, env_steps, trajectories_per_step, transitions_per_step, "
+                          "terminal_share, rejected_share, rejected_uncertain_per_step, "
+                          "rejected_nonfinite_per_step, rejected_out_of_bounds_per_step, "
+                          "truncated_uncertain_per_step, clipped_steps_per_step"},
 };
 
 void make_raw_file(const std::string& path, const std::string& sql) {
@@ -67,7 +74,7 @@ TEST_CASE("open creates every public table and view with its columns", "[db]") {
   TempDir tmp;
   auto db = Database::open(tmp.file("x.db"));
   CHECK(db.schema_version() == Database::current_schema_version());
-  CHECK(Database::current_schema_version() == 2);
+  CHECK(Database::current_schema_version() == 3);
   for (const auto& [name, columns] : kPublicNames) {
     INFO(name);
     CHECK_NOTHROW(test::rows(db, "SELECT " + columns + " FROM " + name + " LIMIT 0"));
@@ -90,7 +97,7 @@ TEST_CASE("reopening a current database changes nothing", "[db]") {
   }
   for (int i = 0; i < 3; ++i) {
     auto db = Database::open(path);
-    CHECK(db.schema_version() == 2);
+    CHECK(db.schema_version() == 3);
     CHECK(test::text(db, "SELECT group_concat(sql, ';') FROM sqlite_schema") == schema_before);
     CHECK(test::integer(db, "SELECT count(*) FROM settings") == 1);
     CHECK(test::text(db, "SELECT name FROM experiments") == "kept");
@@ -162,7 +169,7 @@ TEST_CASE("a database written by a newer schema is refused and left alone", "[db
       FAIL("newer schema accepted");
     } catch (const DbError& e) {
       CHECK(std::string(e.what()) ==
-            path + ": database schema version 7 is newer than this siglab (2); upgrade siglab");
+            path + ": database schema version 7 is newer than this siglab (3); upgrade siglab");
     }
   }
   sqlite3* raw = nullptr;
@@ -220,7 +227,7 @@ TEST_CASE("a moved Database keeps its connection", "[db]") {
   TempDir tmp;
   auto a = Database::open(tmp.file("m.db"));
   Database b = std::move(a);
-  CHECK(b.schema_version() == 2);
+  CHECK(b.schema_version() == 3);
   a = Database::open(tmp.file("n.db"));
   CHECK(a.path() == tmp.file("n.db"));
 }

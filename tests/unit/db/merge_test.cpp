@@ -131,8 +131,8 @@ TEST_CASE("a version-1 file is migrated on open, and merges column by column", "
     auto old = Database::open(v1, OpenMode::ReadOnly);
     CHECK(old.schema_version() == 1);
   }
-  auto migrated = Database::open(v1);  // read-write open migrates 1 -> 2 in place
-  CHECK(migrated.schema_version() == 2);
+  auto migrated = Database::open(v1);  // read-write open migrates 1 -> 3 in place
+  CHECK(migrated.schema_version() == Database::current_schema_version());
   CHECK(test::rows(migrated, "SELECT run_uuid, run_key, avm, mcac FROM runs") ==
         std::vector<std::vector<std::string>>{{"u-old", "NULL", "1", "NULL"}});
   CHECK(test::integer(migrated, "SELECT with_n FROM v_avm_ablation") == 1);  // the new views see it

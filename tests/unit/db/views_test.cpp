@@ -237,3 +237,41 @@ TEST_CASE("every ready query in experiments/ runs on a fresh database", "[db]") 
     CHECK_NOTHROW(test::rows(db, sql));
   }
 }
+
+TEST_CASE("delta is N/A unless both sides reached the threshold: a SIG side that never did", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("na.db"));
+  write_run(db, {.env = "navigation", .seed = 1, .success_by_round = {0.5, 1.0}});
+  // SIG switched early and saved env steps, but never succeeded: its saving means nothing.
+  write_run(db, {.env = "navigation", .generator = "sig", .switch_mode = "adaptive", .seed = 1,
+                 .success_by_round = {0.0, 0.25}, .final_env_steps = 300, .switch_at = 100});
+  CHECK(test::rows(db, "SELECT k0, k1, delta, n0_success, n1_success FROM v_reduction_ratio") ==
+        std::vector<std::vector<std::string>>{{"1000.0", "NULL", "NULL", "1", "0"}});
+}
+
+TEST_CASE("v_sig_levels and v_sig_imagination turn SIG's per-step counts into shares, recall, precision",
+          "[db][sig]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("lv.db"));
+  RunInfo info = test::sample_info("sig");
+  info.generator = "sig";
+  RunWriter w(db, info);
+  w.event(1, 1, "l0", R"({"l0": 3.0, "levels": [-100.0, -1.0, 0.0]})");
+  // Period means per timestep, as the trainer stores them (log point t = 1000).
+  const std::vector<std::pair<std::string, double>> values = {
+      {"sig/level0/imagined", 0.2}, {"sig/level1/imagined", 1.6}, {"sig/level2/imagined", 0.2},
+      {"sig/level0/heldout", 0.5},  {"sig/level0/predicted", 0.4}, {"sig/level0/correct", 0.4},
+      {"sig/level1/heldout", 20.0}, {"sig/level1/predicted", 20.0}, {"sig/level1/correct", 19.8},
+      {"sig/level2/heldout", 0.5},  {"sig/level2/predicted", 0.0}, {"sig/level2/correct", 0.0},
+      {"sig/imagined_trajectories", 0.1}, {"sig/terminal", 0.02}, {"sig/rejected_uncertain", 0.3},
+      {"sig/rejected_nonfinite", 0.0}, {"sig/rejected_out_of_bounds", 0.0}};
+  for (const auto& [k, v] : values) w.scalar(1000, 900, k, v);
+  w.finish(RunStatus::Finished, "", 900);
+  CHECK(test::rows(db, "SELECT level, reward, round(imagined_share, 3), round(recall, 3), round(precision, 3) "
+                       "FROM v_sig_levels ORDER BY level") ==
+        std::vector<std::vector<std::string>>{{"0", "-100.0", "0.1", "0.8", "1.0"},
+                                              {"1", "-1.0", "0.8", "0.99", "0.99"},
+                                              {"2", "0.0", "0.1", "0.0", "NULL"}});  // never predicted
+  CHECK(test::rows(db, "SELECT round(terminal_share, 3), round(rejected_share, 3) FROM v_sig_imagination") ==
+        std::vector<std::vector<std::string>>{{"0.2", "0.75"}});
+}
