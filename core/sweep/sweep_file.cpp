@@ -142,28 +142,51 @@ bool excluded(const json& cell_axes, const std::vector<json>& excludes) {
   return std::any_of(excludes.begin(), excludes.end(), [&](const json& e) { return matches(cell_axes, e); });
 }
 
-// Rules: [{"when": {axis: value(s)}, "set": {"dotted.key": value}}], inline or in a file (shared
-// by several sweeps, e.g. the paper's T_task per algorithm group and task).
+// Rules: [{"when": {axis: value(s)}, "set": {"dotted.key": value}}], inline, in a file, or in a
+// list of files applied in order (shared by several sweeps: the paper's T_task per algorithm group
+// and task in one, SIG's per-task settings in another).
+json rules_from_file(const std::string& name, const std::string& base_dir, std::string& where) {
+  std::filesystem::path p = name;
+  if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+  where = p.string();
+  json rules = run::load_json_file(p.string());
+  if (!rules.is_array()) throw ConfigError(where + ": rules must be a list of {\"when\", \"set\"} objects");
+  return rules;
+}
+
 std::vector<json> read_rules(const json& sweep, const std::vector<Axis>& axes, const std::string& base_dir,
                              const std::string& origin) {
   if (!sweep.contains("rules")) return {};
-  json rules = sweep["rules"];
-  std::string where = origin + ": rules";
-  if (rules.is_string()) {
-    std::filesystem::path p = rules.get<std::string>();
-    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-    where = p.string();
-    rules = run::load_json_file(p.string());
+  const json& spec = sweep["rules"];
+  // Each source: (where it came from, its rules).
+  std::vector<std::pair<std::string, json>> sources;
+  if (spec.is_string()) {
+    std::string where;
+    json r = rules_from_file(spec.get<std::string>(), base_dir, where);
+    sources.emplace_back(where, std::move(r));
+  } else if (spec.is_array() && !spec.empty() && std::all_of(spec.begin(), spec.end(), [](const json& e) { return e.is_string(); })) {
+    for (const auto& file : spec) {
+      std::string where;
+      json r = rules_from_file(file.get<std::string>(), base_dir, where);
+      sources.emplace_back(where, std::move(r));
+    }
+  } else if (spec.is_array()) {
+    sources.emplace_back(origin + ": rules", spec);
+  } else {
+    throw ConfigError(origin + ": rules must be a list of {\"when\", \"set\"} objects, a file of them, or a list of such files");
   }
-  if (!rules.is_array()) throw ConfigError(where + ": rules must be a list of {\"when\", \"set\"} objects");
-  for (size_t i = 0; i < rules.size(); ++i) {
-    const std::string at = where + "[" + std::to_string(i) + "]";
-    const json& r = rules[i];
-    if (!r.is_object() || !r.contains("when") || !r.contains("set") || !r["set"].is_object())
-      throw ConfigError(at + " must be {\"when\": {axis: value}, \"set\": {\"dotted.key\": value}}");
-    check_matcher(r["when"], axes, at + ".when");
+  std::vector<json> out;
+  for (const auto& [where, rules] : sources) {
+    for (size_t i = 0; i < rules.size(); ++i) {
+      const std::string at = where + "[" + std::to_string(i) + "]";
+      const json& r = rules[i];
+      if (!r.is_object() || !r.contains("when") || !r.contains("set") || !r["set"].is_object())
+        throw ConfigError(at + " must be {\"when\": {axis: value}, \"set\": {\"dotted.key\": value}}");
+      check_matcher(r["when"], axes, at + ".when");
+      out.push_back(r);
+    }
   }
-  return rules.get<std::vector<json>>();
+  return out;
 }
 
 }  // namespace

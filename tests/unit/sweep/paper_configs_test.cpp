@@ -5,6 +5,7 @@
 #include "run/run_config.hpp"
 #include "sweep/sweep_file.hpp"
 
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -59,4 +60,57 @@ TEST_CASE("the paper configs carry the spec's per-task values", "[sweep][paper]"
   CHECK(config("push-td3").at("trainer").at("demo_episodes") == 500);
   CHECK(config("navigation-cm").at("trainer").at("demo_episodes") == 20);
   CHECK(algo("door-td3", "use_demos") == true);
+}
+
+namespace {
+// Paper table 1 and section 5 (f_less), restated here on purpose: the sweeps take them from
+// experiments/paper/sig.rules.json, and this test is the independent check of that file.
+struct Table1 {
+  double r_max, eps, tau, f_less;
+};
+const std::map<std::string, Table1> kTable1 = {{"lift", {0.25, 0.7, 0.1, 0.004}},
+                                               {"door", {0.25, 0.8, 0.1, 0.004}},
+                                               {"extraction", {0.125, 0.25, 0.1, 0.004}},
+                                               {"push", {0.1, 0.25, 0.2, 0.008}},
+                                               {"navigation", {0.125, 0.5, 0.2, 0.008}}};
+
+void check_sig_cell(const nlohmann::json& config, const std::string& where) {
+  const std::string task = config.at("env").at("name");
+  INFO(where << " task " << task);
+  REQUIRE(kTable1.count(task) == 1);
+  const Table1& t = kTable1.at(task);
+  const auto& g = config.at("generator").at("config");
+  CHECK(g.at("r_max").get<double>() == Approx(t.r_max));
+  CHECK(g.at("eps").get<double>() == Approx(t.eps));
+  CHECK(g.at("tau").get<double>() == Approx(t.tau));
+  CHECK(g.at("k_consecutive") == 1000);
+  CHECK(config.at("trainer").at("schedule").at("f_less").get<double>() == Approx(t.f_less));
+}
+}  // namespace
+
+TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its task", "[sweep][paper][sig]") {
+  int sweeps = 0, sig_cells = 0, less_cells = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kPaper)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 11 || name.substr(name.size() - 11) != ".sweep.json") continue;
+    ++sweeps;
+    for (const auto& cell : sweep::expand_file(entry.path().string())) {
+      const auto& g = cell.config.value("generator", nlohmann::json());
+      if (g.is_object() && g.value("name", "") == "sig") {
+        check_sig_cell(cell.config, name + " cell " + sweep::describe(cell));
+        ++sig_cells;
+      } else if (cell.config.at("trainer").at("schedule").value("mode", "") == "fixed") {
+        // "Algo (Less Interact)": no generator, f_less 4e-3 on every task (paper section 5).
+        CHECK(cell.config.at("trainer").at("schedule").at("f_less").get<double>() == Approx(0.004));
+        ++less_cells;
+      }
+    }
+  }
+  CHECK(sweeps == 5);
+  CHECK(sig_cells > 0);
+  CHECK(less_cells > 0);
+  // The standalone per-task configs agree with table 1 too.
+  for (const auto& [task, t] : kTable1)
+    for (const char* variant : {"-sac-sig.json", "-sac-sig-fixed.json", "-sac-sig-noavm.json"})
+      check_sig_cell(run::load_json_file(kPaper + task + variant), task + variant);
 }
