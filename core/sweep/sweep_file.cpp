@@ -85,6 +85,11 @@ std::vector<std::string> overrides_for(const std::string& axis, const json& valu
     // AVM is part of a generator: a cell without one has nothing to switch off.
     const auto it = raw.find("generator");
     if (it != raw.end() && it->is_object()) out.push_back(assign("generator.config.avm", value));
+  } else if (axis.rfind("generator.", 0) == 0) {
+    // Like avm: a generator's option means nothing in a cell without one (the cells then coincide
+    // and are run once).
+    const auto it = raw.find("generator");
+    if (it != raw.end() && it->is_object()) out.push_back(assign(axis, value));
   } else {
     out.push_back(assign(axis, value));  // "seed" and dotted keys
   }

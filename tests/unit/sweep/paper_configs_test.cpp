@@ -90,7 +90,7 @@ void check_sig_cell(const nlohmann::json& config, const std::string& where) {
 
 TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its task", "[sweep][paper][sig]") {
   int sweeps = 0, sig_cells = 0, less_cells = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kPaper)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kPaper)) {
     const std::string name = entry.path().filename().string();
     if (name.size() < 11 || name.substr(name.size() - 11) != ".sweep.json") continue;
     ++sweeps;
@@ -106,7 +106,7 @@ TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its t
       }
     }
   }
-  CHECK(sweeps == 5);
+  CHECK(sweeps >= 6);  // the five paper sweeps and those under reduced/
   CHECK(sig_cells > 0);
   CHECK(less_cells > 0);
   // The standalone per-task configs agree with table 1 too.

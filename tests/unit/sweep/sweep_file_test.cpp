@@ -67,6 +67,15 @@ TEST_CASE("generator none, switch modes, AVM and dotted keys", "[sweep]") {
   CHECK(sig.config["algorithm"]["config"]["k"] == 1);
 }
 
+TEST_CASE("a generator.config axis applies to the cells with a generator and collapses on the others",
+          "[sweep]") {
+  const auto cells = grid({{"generator", {"none", "sig"}}, {"generator.config.rim", {"l1", "levels"}}});
+  REQUIRE(cells.size() == 1 + 2);
+  CHECK(cells[0].config["generator"].is_null());
+  CHECK(cells[1].config["generator"]["config"]["rim"] == "l1");
+  CHECK(cells[2].config["generator"]["config"]["rim"] == "levels");
+}
+
 TEST_CASE("exclude drops the cells that match every listed axis value", "[sweep]") {
   const auto cells = grid({{"generator", {"none", "sig"}}, {"switch", {"never", "adaptive"}}, {"seed", {1, 2}}},
                           {{"exclude", {{{"generator", "none"}, {"switch", "adaptive"}}}}});
