@@ -6,17 +6,43 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 namespace siglab::envs {
+namespace {
+
+// True if the segment p0 -> p1 meets the open axis-aligned rectangle (lo, hi) (Liang-Barsky on
+// open slabs: the parameters t in [0, 1] where lo < p(t) < hi in both axes form an interval;
+// the segment meets the interior iff that interval is not empty). Touching a face or running
+// along it does not count, as for the point test.
+bool segment_meets_open_box(const double p0[2], const double p1[2], const double lo[2], const double hi[2]) {
+  double enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 2; ++a) {
+    const double d = p1[a] - p0[a];
+    if (d == 0.0) {
+      if (p0[a] <= lo[a] || p0[a] >= hi[a]) return false;
+      continue;
+    }
+    const double t_lo = (lo[a] - p0[a]) / d, t_hi = (hi[a] - p0[a]) / d;
+    enter = std::max(enter, std::min(t_lo, t_hi));
+    leave = std::min(leave, std::max(t_lo, t_hi));
+  }
+  // Open in (enter, leave), closed in [0, 1].
+  return enter < leave && enter < 1.0 && leave > 0.0;
+}
+
+}  // namespace
 
 Navigation::Navigation(const sdk::Context& ctx)
     : horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 100, 1, 100000))),
       noise_std_(odekit::config_number(ctx.config(), "noise_std", 0.125, 0.0, 10.0)) {
-  // Walls [80,100] x [0,40] and [80,100] x [45,150]; the slit is y in (40, 45). The boxes are
+  // Walls [80,100] x [-5,40] and [80,100] x [45,155]; the slit is y in (40, 45). The boxes are
   // 2 units thick in z around the plane z = 0 the point moves in.
-  walls_[0] = odekit::add_static_box(world_, {20, 40, 2}, {90, 20, 0}, 1.0);
-  walls_[1] = odekit::add_static_box(world_, {20, 105, 2}, {90, 97.5, 0}, 1.0);
+  const double x = 0.5 * (kWallX0 + kWallX1), w = kWallX1 - kWallX0;
+  const double low0 = -kWallOverhang, high1 = kHeight + kWallOverhang;
+  walls_[0] = odekit::add_static_box(world_, {w, kSlitY0 - low0, 2}, {x, 0.5 * (low0 + kSlitY0), 0}, 1.0);
+  walls_[1] = odekit::add_static_box(world_, {w, high1 - kSlitY1, 2}, {x, 0.5 * (kSlitY1 + high1), 0}, 1.0);
 }
 
 sdk::EnvSpec Navigation::spec() const {
@@ -40,6 +66,20 @@ bool Navigation::in_wall(double x, double y) const {
   return dGeomBoxPointDepth(walls_[0], x, y, 0) > 0 || dGeomBoxPointDepth(walls_[1], x, y, 0) > 0;
 }
 
+bool Navigation::crosses_wall(double x0, double y0, double x1, double y1) const {
+  const double p0[2] = {x0, y0}, p1[2] = {x1, y1};
+  for (dGeomID wall : walls_) {
+    // The walls' extents from their geoms, so the segment test and the scene cannot disagree.
+    dVector3 size;
+    dGeomBoxGetLengths(wall, size);
+    const dReal* c = dGeomGetPosition(wall);
+    const double lo[2] = {c[0] - 0.5 * size[0], c[1] - 0.5 * size[1]};
+    const double hi[2] = {c[0] + 0.5 * size[0], c[1] + 0.5 * size[1]};
+    if (segment_meets_open_box(p0, p1, lo, hi)) return true;
+  }
+  return false;
+}
+
 void Navigation::reset(uint64_t seed, std::span<float> obs) {
   rng_.reseed(seed);
   world_.seed_rand(seed);
@@ -57,11 +97,12 @@ sdk::StepResult Navigation::step(std::span<const float> act, std::span<float> ne
   const double ax = std::clamp(static_cast<double>(act[0]), -1.0, 1.0);
   const double ay = std::clamp(static_cast<double>(act[1]), -1.0, 1.0);
   const double nx = rng_.normal(), ny = rng_.normal();
+  const double x0 = x_, y0 = y_;
   x_ = std::clamp(x_ + kMaxStep * ax + noise_std_ * nx, 0.0, kWidth);
   y_ = std::clamp(y_ + kMaxStep * ay + noise_std_ * ny, 0.0, kHeight);
   ++steps_;
   sdk::StepResult r;
-  if (in_wall(x_, y_)) {
+  if (crosses_wall(x0, y0, x_, y_)) {  // the whole step, its end point included
     r.reward = kCollisionReward;
     r.terminated = true;
   } else if (std::hypot(x_ - kGoalX, y_ - kGoalY) < kGoalRadius) {

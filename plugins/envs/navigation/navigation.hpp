@@ -1,6 +1,8 @@
 // Navigation: a point mass crosses a wall through a 5-unit slit to reach a goal (MCAC's
 // SlitPointBot, spec/tasks.md). The walls are ODE box geoms; the point's motion is the task's own
 // kinematic update, so no physics step runs. State (x, y) in the box [0,180] x [0,150].
+// Unlike MCAC, the walls reach past the box's edges and each step's whole segment is tested
+// against them, so neither the box edge nor a wall corner is a way through (docs/tasks.md).
 #pragma once
 
 #include <odekit/scene.hpp>
@@ -32,6 +34,11 @@ class Navigation final : public sdk::Env {
   static constexpr double kGoalX = 160.0, kGoalY = 75.0, kGoalRadius = 3.0;
   static constexpr double kStartX = 20.0, kStartY = 75.0;
   static constexpr float kCollisionReward = -100.0f;
+  // The wall: x in [80, 100], the slit y in (40, 45). Both parts reach kWallOverhang past the
+  // box's edge (y = 0, y = 150): the state is clamped to the box, so a wall that ended exactly on
+  // the edge would leave the edge itself open (its face is not inside).
+  static constexpr double kWallX0 = 80.0, kWallX1 = 100.0, kSlitY0 = 40.0, kSlitY1 = 45.0;
+  static constexpr double kWallOverhang = 5.0;
 
   explicit Navigation(const sdk::Context& ctx);
 
@@ -46,6 +53,9 @@ class Navigation final : public sdk::Env {
 
   // True if (x, y) is strictly inside a wall (ODE box point depth > 0).
   bool in_wall(double x, double y) const;
+  // True if the segment (x0, y0) -> (x1, y1) passes through the strict interior of a wall: the
+  // collision test of a step (a step that cuts a wall corner collides, its end point aside).
+  bool crosses_wall(double x0, double y0, double x1, double y1) const;
   // Places the point (tests); the episode continues from there.
   void set_position(double x, double y);
   double x() const { return x_; }
