@@ -98,7 +98,9 @@ Table avm_ablation(const ReportData& d) {
   Table t{"avm_ablation", "With vs without AVM",
           "finished generator runs grouped by generator.config.avm (or .use_avm, the SIG plugin's name; not set = "
           "the generator's default); "
-          "kappa = mean final env_steps of the runs that reached the threshold.",
+          "kappa = mean final env_steps of the runs that reached the threshold. Read it with the switch "
+          "timestep: without AVM, L_A leaves L_ssg while eps and tau stay, so that side switches earlier "
+          "for a mechanical reason.",
           {"experiment", "algorithm", "env", "generator", "switch_mode", "AVM", "n", "n_success", "kappa",
            "env steps to threshold", "switch timestep"},
           {}};

@@ -166,7 +166,10 @@ void Td3::update(const siglab_batch& b, const siglab_batch* demos, int64_t /*tim
   ++updates_;
 
   if (updates_ % config_.policy_delay == 0) {
-    const double la = actor_loss(b) + actor_penalty(demos);
+    // Two statements: actor_loss writes the actor's gradients and actor_penalty adds to them, and
+    // C++ leaves the evaluation order of the operands of + unspecified.
+    double la = actor_loss(b);
+    la += actor_penalty(demos);
     if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
     if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
     actor_opt_.step(actor_.params(), actor_.grads());

@@ -58,9 +58,13 @@ siglab_batch Holdout::split(const siglab_batch& b) {
   return t;
 }
 
-LevelCounts Holdout::evaluate(Ssg& ssg, const RewardFilter& filter) {
+const LevelCounts& Holdout::evaluate(Ssg& ssg, const RewardFilter& filter) {
   const size_t k = filter.level_count();
-  LevelCounts c{std::vector<int64_t>(k, 0), std::vector<int64_t>(k, 0), std::vector<int64_t>(k, 0), 0};
+  LevelCounts& c = counts_;
+  c.truth.assign(k, 0);
+  c.predicted.assign(k, 0);
+  c.correct.assign(k, 0);
+  c.uncertain = 0;
   const uint32_t n = held_.n();
   if (n == 0 || k == 0) return c;
   const int outs = ssg.reward_outputs();

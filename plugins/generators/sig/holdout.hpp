@@ -34,8 +34,9 @@ class Holdout {
   // Copies the rows SSG may train on into a batch view (valid until the next split) and keeps the
   // held-out rows for evaluate().
   siglab_batch split(const siglab_batch& b);
-  // RIM's filtered predictions on the held-out rows of the last split, against their levels.
-  LevelCounts evaluate(Ssg& ssg, const RewardFilter& filter);
+  // RIM's filtered predictions on the held-out rows of the last split, against their levels
+  // (valid until the next call).
+  const LevelCounts& evaluate(Ssg& ssg, const RewardFilter& filter);
 
  private:
   struct Rows {
@@ -48,6 +49,7 @@ class Holdout {
   int obs_dim_ = 0, act_dim_ = 0;
   Rows train_, held_;
   std::vector<float> rim_out_;
+  LevelCounts counts_;
 };
 
 // Scalar keys per reward level, made once ("sig/level1/recall" style; no string built per step).

@@ -80,7 +80,7 @@ void Sig::train(const sdk::Sampler& real, int64_t /*timestep*/) {
   host_.report("sig/l_ssg", last_.l_ssg());
   // RIM on the held-out slice, as per-timestep counts (period mean x log_every = period count):
   // recall of level i = correct / heldout, precision = correct / predicted (view v_sig_levels).
-  const LevelCounts held = holdout_.evaluate(ssg_, filter_);
+  const LevelCounts& held = holdout_.evaluate(ssg_, filter_);
   for (size_t i = 0; i < keys_.truth.size(); ++i) {
     host_.report(keys_.truth[i].c_str(), double(held.truth[i]));
     host_.report(keys_.predicted[i].c_str(), double(held.predicted[i]));

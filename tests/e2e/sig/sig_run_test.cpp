@@ -63,7 +63,8 @@ TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less, and the d
 
   // l0 at the first update, the switch with SII's numbers.
   CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'l0'") == "1");
-  CHECK(query_one(db, "SELECT timestep FROM events WHERE kind = 'l0'") == "1");
+  // SSG starts with the policy updates: at t = 64, when the buffer first holds a batch of 64.
+  CHECK(query_one(db, "SELECT timestep FROM events WHERE kind = 'l0'") == "64");
   REQUIRE(query_one(db, "SELECT count(*) FROM events WHERE kind = 'switch'") == "1");
   const long t_sig = std::stol(query_one(db, "SELECT timestep FROM events WHERE kind = 'switch'"));
   CHECK(t_sig >= 300);  // K = 300 qualifying timesteps at least

@@ -63,7 +63,11 @@ TEST_CASE("OEFD actor gradient (-Q1 + lambda L_BC) matches central differences",
   c.bc_weight = 3.0f;
   Oefd oefd(c, 3, 2, 5);
   test::FakeBatch b(16, 3, 2, 6), demos(12, 3, 2, 7);
-  auto loss = [&] { return oefd.actor_loss(b.view) + oefd.actor_penalty(&demos.view); };
+  auto loss = [&] {
+    double l = oefd.actor_loss(b.view);  // writes the gradients first; the penalty adds to them
+    l += oefd.actor_penalty(&demos.view);
+    return l;
+  };
   loss();
   nn::Mlp& actor = oefd.actor();
   const std::vector<float> g(actor.grads().begin(), actor.grads().end());

@@ -58,7 +58,7 @@ TEST_CASE("a file that is not a shared library at all is refused", "[loader]") {
 
 TEST_CASE("a function table smaller than the ABI needs is refused", "[loader]") {
   CHECK_THAT(refusal("table_too_small"),
-             Catch::Contains("component 'short-env''s env table is 8 bytes, ABI 1.1 needs at least"));
+             Catch::Contains("component 'short-env''s env table is 8 bytes, ABI 1.2 needs at least"));
 }
 
 TEST_CASE("a plugin that declines the host's ABI is refused", "[loader]") {

@@ -115,31 +115,27 @@ TEST_CASE("imagined states outside the env's observation bounds are clipped, or 
   sig::Ssg ssg = scripted_ssg(-1.0f, 0.0f);
   const RewardFilter filter({-1.0f, 0.0f}, {0, 1}, 0.01f);
   const std::vector<float> low{0.0f, -10.0f}, high{0.5f, 10.0f};
-  SECTION("clip") {
-    Rig rig;
+  Rig rig;
+  auto run = [&](std::vector<float> lo, std::vector<float> hi, sig::BoundsPolicy policy) {
     Imaginer im(2, 1, UncertainPolicy::discard);
-    im.set_bounds(low, high, sig::BoundsPolicy::clip);
-    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+    im.set_bounds(std::move(lo), std::move(hi), policy);
+    return im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+  };
+  SECTION("clip") {
+    const auto c = run(low, high, sig::BoundsPolicy::clip);
     CHECK(c.trajectories == 2);
     CHECK(c.clipped_steps == 2 * 3);  // steps 2-4 of both would leave x <= 0.5
     for (const auto& t : rig.sink.trajectories)
       for (size_t k = 0; k < t.reward.size(); ++k) CHECK(t.next_obs[2 * k] <= 0.5f);
   }
   SECTION("cut") {
-    Rig rig;
-    Imaginer im(2, 1, UncertainPolicy::discard);
-    im.set_bounds(low, high, sig::BoundsPolicy::cut);
-    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
+    const auto c = run(low, high, sig::BoundsPolicy::cut);
     CHECK(c.truncated_out_of_bounds == 2);
     REQUIRE(rig.sink.trajectories.size() == 2);
     for (const auto& t : rig.sink.trajectories) CHECK(t.reward.size() == 1);  // x = 0.3 only
   }
   SECTION("bounds of the wrong size are ignored") {
-    Rig rig;
-    Imaginer im(2, 1, UncertainPolicy::discard);
-    im.set_bounds({0.0f}, {0.5f}, sig::BoundsPolicy::cut);
-    const auto c = im.run(ssg, filter, rig.starts.data(), 2, 4, sdk::Policy(&rig.p), sdk::TransitionSink(&rig.s));
-    CHECK(c.transitions == 8);
+    CHECK(run({0.0f}, {0.5f}, sig::BoundsPolicy::cut).transitions == 8);
   }
 }
 
