@@ -28,6 +28,7 @@ Extraction::Extraction(const sdk::Context& ctx)
       dt_(odekit::config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)),
       finger_force_(odekit::config_number(ctx.config(), "finger_force", 20.0, 1.0, 200.0)) {
   const int iterations = static_cast<int>(odekit::config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
+  world_params_.redo_failed_lcp = true;  // every body here comes from World::create_body
   if (iterations > 0) {
     world_params_.solver = odekit::Solver::kQuickStep;
     world_params_.quickstep_iterations = iterations;
@@ -70,6 +71,8 @@ void Extraction::build_scene(double red_x, double row_y) {
   g.travel = kTravel;
   g.finger_force = finger_force_;
   g.mu = 1.0;
+  g.palm_force = kPalmForce;
+  g.palm_max_speed = kMoveScale / (substeps_ * dt_);  // a full action's speed: the interpolated target's
   gripper_ = std::make_unique<odekit::Gripper>(*world_, g);
 }
 

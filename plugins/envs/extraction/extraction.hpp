@@ -44,6 +44,9 @@ class Extraction final : public sdk::Env {
   static constexpr double kJawOffsetY = -0.08;  // finger centres relative to the palm
   static constexpr double kOpenGap = 0.047, kTravel = 0.021;
   static constexpr double kMoveScale = 0.02, kFingerScale = 0.1;  // action units [m]
+  // Force limit of the palm's drive per axis [N]: lifting the red block and the fingers takes
+  // 5.9 N; the palm cannot crush a block into the table, a wall or its neighbours.
+  static constexpr double kPalmForce = 30.0;
 
   explicit Extraction(const sdk::Context& ctx);
   ~Extraction() override;

@@ -33,7 +33,7 @@ void add_walls(World& world, double half_x, double half_y, double height, double
 
 Box add_box(World& world, const Vec3& size, double mass, const Vec3& centre, double mu, const Quat& q) {
   Box b;
-  b.body = dBodyCreate(world.id());
+  b.body = world.create_body();
   dMass m;
   dMassSetBoxTotal(&m, mass, size[0], size[1], size[2]);
   dBodySetMass(b.body, &m);

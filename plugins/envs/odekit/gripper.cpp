@@ -4,10 +4,37 @@
 
 namespace odekit {
 
+namespace {
+
+constexpr int kVel[3] = {dParamVel, dParamVel2, dParamVel3};
+constexpr int kFMax[3] = {dParamFMax, dParamFMax2, dParamFMax3};
+constexpr int kCFM[3] = {dParamCFM, dParamCFM2, dParamCFM3};
+// The palm's rotational inertia [kg m^2]: contact torques (at most palm_force on a lever of tens
+// of cm) turn it by well under a microradian per substep, and drive() puts it back upright.
+// (An AMotor holding the orientation instead made dWorldStep's LCP fail hundreds of times per
+// 10,000 steps.)
+constexpr double kPalmInertia = 1e3;
+
+}  // namespace
+
 Gripper::Gripper(World& world, const GripperParams& p) : params_(p) {
-  palm_ = dBodyCreate(world.id());
-  dBodySetKinematic(palm_);
+  palm_ = world.create_body();
+  dMass pm;
+  dMassSetParameters(&pm, p.palm_mass, 0, 0, 0, kPalmInertia, kPalmInertia, kPalmInertia, 0, 0, 0);
+  dBodySetMass(palm_, &pm);
+  dBodySetGravityMode(palm_, 0);  // carried by its motor: a held position, not a falling body
   dBodySetPosition(palm_, p.start[0], p.start[1], p.start[2]);
+  palm_motor_ = dJointCreateLMotor(world.id(), nullptr);
+  dJointAttach(palm_motor_, palm_, nullptr);
+  dJointSetLMotorNumAxes(palm_motor_, 3);
+  for (int a = 0; a < 3; ++a) {
+    dJointSetLMotorAxis(palm_motor_, a, 0, a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0);
+    dJointSetLMotorParam(palm_motor_, kFMax[a], p.palm_force);
+    dJointSetLMotorParam(palm_motor_, kVel[a], 0.0);
+    // No softness on the drive: a free palm lands exactly on its target (the world's CFM would
+    // let the fingers' weight sag it by a few um per substep). Contacts keep theirs.
+    dJointSetLMotorParam(palm_motor_, kCFM[a], 0.0);
+  }
   const Vec3& fs = p.finger_size;
   const double half_offset_x = 0.5 * (p.open_gap + fs[0]);
   for (int i = 0; i < 2; ++i) {
@@ -20,7 +47,7 @@ Gripper::Gripper(World& world, const GripperParams& p) : params_(p) {
       dGeomSetOffsetPosition(g, rel[0], rel[1], rel[2]);
       continue;
     }
-    dBodyID f = dBodyCreate(world.id());
+    dBodyID f = world.create_body();
     dMass m;
     dMassSetBoxTotal(&m, p.finger_mass, fs[0], fs[1], fs[2]);
     dBodySetMass(f, &m);
@@ -47,7 +74,12 @@ void Gripper::set_finger_target(double travel) { finger_target_ = std::clamp(tra
 
 void Gripper::drive(const Vec3& target, double dt) {
   const dReal* p = dBodyGetPosition(palm_);
-  dBodySetLinearVel(palm_, (target[0] - p[0]) / dt, (target[1] - p[1]) / dt, (target[2] - p[2]) / dt);
+  for (int a = 0; a < 3; ++a)
+    dJointSetLMotorParam(palm_motor_, kVel[a],
+                         std::clamp((target[a] - p[a]) / dt, -params_.palm_max_speed, params_.palm_max_speed));
+  // The palm does not turn: undo what contact torques did in the last substep.
+  const dQuaternion upright = {1, 0, 0, 0};
+  dBodySetQuaternion(palm_, upright);
   dBodySetAngularVel(palm_, 0, 0, 0);
   for (int i = 0; i < 2; ++i) {
     if (!sliders_[i]) continue;

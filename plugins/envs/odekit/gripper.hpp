@@ -1,7 +1,12 @@
 // odekit: a position-controlled parallel gripper.
 //
-// The palm is a kinematic body (infinite mass, moved by setting its velocity every substep so it
-// lands exactly on the commanded point). The two fingers are thin boxes either side of the palm
+// The palm is a light dynamic body without gravity, driven by a velocity motor on the world axes
+// with a force limit (an LMotor): every substep it is commanded the velocity that lands it on the
+// commanded point, capped at `palm_max_speed` per axis, and it gets there exactly unless
+// something resists with more than `palm_force`. It does not turn (a large rotational inertia,
+// and drive() sets it upright each substep). A kinematic palm
+// (the first version) could not be stopped: it crushed blocks into walls and each other by
+// centimetres and ejected them at several times its own speed. The two fingers are thin boxes either side of the palm
 // along x, their long side along -y (the approach direction). With movable fingers each finger
 // is a dynamic body on a slider joint attached as (finger, palm), so the slider position is the
 // finger's closing travel (0 = fully open), driven by a velocity motor with a force limit: the
@@ -27,6 +32,9 @@ struct GripperParams {
   double finger_gain = 20.0;         // finger speed command = gain * (target - travel) [1/s]
   double finger_max_speed = 0.2;     // [m/s]
   double mu = 1.0;                   // finger friction
+  double palm_mass = 0.05;           // [kg]; the palm has no geom of its own
+  double palm_force = 30.0;          // force limit of the palm's motor on each world axis [N]
+  double palm_max_speed = 0.5;       // cap on the palm's commanded speed per axis [m/s]
 };
 
 // Speed command of a position-servoed slider: gain * (target - position), clipped to +-max_speed.
@@ -38,8 +46,9 @@ class Gripper {
 
   // Finger closing target [m], clipped to [0, travel]. Kept until changed.
   void set_finger_target(double travel);
-  // Prepares one substep of length dt: palm velocity so that it reaches palm_target at the end
-  // of the substep, finger motor speeds toward the finger target. Then call World::step(dt).
+  // Prepares one substep of length dt: palm motor velocity so that it reaches palm_target at the
+  // end of the substep (capped at palm_max_speed), the palm set upright, finger motor speeds
+  // toward the finger target. Then call World::step(dt).
   void drive(const Vec3& palm_target, double dt);
 
   const GripperParams& params() const { return params_; }
@@ -64,6 +73,7 @@ class Gripper {
  private:
   GripperParams params_;
   dBodyID palm_ = nullptr;
+  dJointID palm_motor_ = nullptr;  // LMotor on the world x, y, z axes
   dBodyID fingers_[2] = {nullptr, nullptr};  // null for fixed fingers
   dJointID sliders_[2] = {nullptr, nullptr};
   double finger_target_ = 0.0;

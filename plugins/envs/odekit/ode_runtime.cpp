@@ -13,6 +13,7 @@ namespace {
 thread_local const siglab::sdk::Host* t_sink = nullptr;
 thread_local uint64_t t_messages = 0;
 thread_local bool t_thread_ready = false;
+thread_local int* t_lcp_failures = nullptr;  // the active LcpFailureWatch's counter
 
 std::string format(int errnum, const char* msg, va_list ap) {
   char text[512];
@@ -30,6 +31,10 @@ std::string format(int errnum, const char* msg, va_list ap) {
   throw siglab::sdk::Error(SIGLAB_E_INTERNAL, format(errnum, msg, ap) + " (ODE assertion)");
 }
 void on_message(int errnum, const char* msg, va_list ap) {
+  if (errnum == d_ERR_LCP && t_lcp_failures) {
+    ++*t_lcp_failures;
+    return;
+  }
   ++t_messages;
   const std::string text = format(errnum, msg, ap);
   if (t_sink) t_sink->log(SIGLAB_LOG_WARNING, text);
@@ -61,6 +66,9 @@ MessageScope::MessageScope(const siglab::sdk::Host* host) : previous_(t_sink) { 
 MessageScope::~MessageScope() { t_sink = previous_; }
 
 uint64_t message_count() { return t_messages; }
+
+LcpFailureWatch::LcpFailureWatch() : previous_(t_lcp_failures) { t_lcp_failures = &failures_; }
+LcpFailureWatch::~LcpFailureWatch() { t_lcp_failures = previous_; }
 
 const char* configuration() {
   ensure_ode();

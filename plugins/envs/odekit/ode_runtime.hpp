@@ -43,6 +43,21 @@ class MessageScope {
 // Number of ODE messages seen on this thread (tests and diagnostics).
 uint64_t message_count();
 
+// While one is alive on this thread, ODE's "LCP internal error" messages are counted by it instead
+// of being logged or counted above: its owner (World::step) redoes the substep they spoilt.
+class LcpFailureWatch {
+ public:
+  LcpFailureWatch();
+  ~LcpFailureWatch();
+  LcpFailureWatch(const LcpFailureWatch&) = delete;
+  LcpFailureWatch& operator=(const LcpFailureWatch&) = delete;
+  int failures() const { return failures_; }
+
+ private:
+  int failures_ = 0;
+  int* previous_;
+};
+
 // ODE's configuration string, e.g. "ODE ODE_EXT_trimesh ... ODE_double_precision".
 const char* configuration();
 

@@ -32,6 +32,12 @@ World::~World() {
   dThreadingFreeImplementation(threading_);
 }
 
+dBodyID World::create_body() {
+  dBodyID b = dBodyCreate(world_);
+  bodies_.push_back(b);
+  return b;
+}
+
 void World::register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu) {
   const int32_t role = category == kStatic    ? SIGLAB_SCENE_ROLE_FIXTURE
                        : category == kGripper ? SIGLAB_SCENE_ROLE_ROBOT
@@ -81,20 +87,49 @@ void World::step(double dt) {
   try {
     last_contacts_ = 0;
     dSpaceCollide(space_, this, &near_callback);
-    int ok;
-    if (params_.solver == Solver::kStep) {
-      ok = dWorldStep(world_, dt);
-    } else {
-      dRandSetSeed(rand_seed_);
-      ok = dWorldQuickStep(world_, dt);
-      rand_seed_ = dRandGetSeed();
-    }
+    const int ok = params_.solver == Solver::kQuickStep ? quick_step(dt)
+                   : params_.redo_failed_lcp           ? step_redoing_failed_lcp(dt)
+                                                       : dWorldStep(world_, dt);
     dJointGroupEmpty(contacts_);
     if (!ok) throw siglab::sdk::Error(SIGLAB_E_INTERNAL, "ODE step failed (out of memory)");
   } catch (...) {
     broken_ = true;
     throw;
   }
+}
+
+int World::quick_step(double dt) {
+  dRandSetSeed(rand_seed_);
+  const int ok = dWorldQuickStep(world_, dt);
+  rand_seed_ = dRandGetSeed();
+  return ok;
+}
+
+int World::step_redoing_failed_lcp(double dt) {
+  // Position, quaternion, linear and angular velocity of every body: all dWorldStep changes
+  // (the force accumulators are zero: nothing here adds forces).
+  saved_.resize(13 * bodies_.size());
+  dReal* s = saved_.data();
+  for (dBodyID b : bodies_) {
+    const dReal* parts[4] = {dBodyGetPosition(b), dBodyGetQuaternion(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)};
+    s = std::copy_n(parts[0], 3, s);
+    s = std::copy_n(parts[1], 4, s);
+    s = std::copy_n(parts[2], 3, s);
+    s = std::copy_n(parts[3], 3, s);
+  }
+  LcpFailureWatch watch;
+  const int ok = dWorldStep(world_, dt);
+  if (!ok || watch.failures() == 0) return ok;
+  s = saved_.data();
+  for (dBodyID b : bodies_) {
+    dBodySetPosition(b, s[0], s[1], s[2]);
+    dBodySetQuaternion(b, s + 3);
+    dBodySetLinearVel(b, s[7], s[8], s[9]);
+    dBodySetAngularVel(b, s[10], s[11], s[12]);
+    s += 13;
+  }
+  ++lcp_redos_;
+  return quick_step(dt);  // the contact joints of this substep are still in place
 }
 
 void World::seed_rand(uint64_t seed) {

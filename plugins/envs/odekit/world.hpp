@@ -41,7 +41,13 @@ struct WorldParams {
   double surface_layer = 0.001;      // allowed penetration [m]
   double max_correcting_vel = 1.0;   // cap on the penetration-resolving speed [m/s]
   Solver solver = Solver::kStep;     // dWorldStep: bit-identical and fast for tens of rows
-  int quickstep_iterations = 20;     // only for Solver::kQuickStep
+  int quickstep_iterations = 20;     // for Solver::kQuickStep, and for redone substeps
+  // dWorldStep's Dantzig LCP now and then gives up on a degenerate contact set (blocks resting in
+  // face contact with each other and the table): "LCP internal error, s <= 0", and the contact
+  // forces it had not reached are zero for that substep. With this set, such a substep is redone
+  // from the bodies' saved states with dWorldQuickStep, which cannot fail that way. Needs every
+  // body of the world made by World::create_body (they are the ones saved).
+  bool redo_failed_lcp = false;
   ContactParams contact;
 };
 
@@ -62,6 +68,8 @@ class World {
   dSpaceID space() const { return space_; }
   const WorldParams& params() const { return params_; }
 
+  // A new body in this world (dBodyCreate), remembered for redone substeps.
+  dBodyID create_body();
   // Gives geom its collision category, the categories it collides with, and friction.
   // Its scene role follows from the category (static: fixture, gripper: robot, else object).
   void register_geom(dGeomID geom, unsigned long category, unsigned long collides, double mu);
@@ -76,6 +84,8 @@ class World {
   void step(double dt);
   // Contacts made in the last step (diagnostics).
   int last_contacts() const { return last_contacts_; }
+  // Substeps redone with dWorldQuickStep since the world was built (redo_failed_lcp).
+  uint64_t lcp_redos() const { return lcp_redos_; }
   bool broken() const { return broken_; }
 
   // Seeds the dRand stream dWorldQuickStep draws from to shuffle constraints (dWorldStep draws
@@ -90,6 +100,8 @@ class World {
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);
+  int quick_step(double dt);
+  int step_redoing_failed_lcp(double dt);
 
   WorldParams params_;
   const siglab::sdk::Host* host_;
@@ -99,6 +111,9 @@ class World {
   dJointGroupID contacts_ = nullptr;
   std::deque<Surface> surfaces_;  // stable addresses for dGeomSetData
   std::vector<siglab_scene_shape> visuals_;
+  std::vector<dBodyID> bodies_;       // made by create_body
+  std::vector<dReal> saved_;          // their states before a substep (13 values each)
+  uint64_t lcp_redos_ = 0;
   unsigned long rand_seed_ = 0;
   int last_contacts_ = 0;
   bool broken_ = false;

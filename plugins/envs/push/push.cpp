@@ -25,6 +25,7 @@ Push::Push(const sdk::Context& ctx)
       substeps_(static_cast<int>(odekit::config_int(ctx.config(), "substeps", 20, 1, 1000))),
       dt_(odekit::config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)) {
   const int iterations = static_cast<int>(odekit::config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
+  world_params_.redo_failed_lcp = true;  // every body here comes from World::create_body
   if (iterations > 0) {
     world_params_.solver = odekit::Solver::kQuickStep;
     world_params_.quickstep_iterations = iterations;
@@ -67,6 +68,8 @@ void Push::build_scene(const odekit::WorldParams& params, double inflate) {
   g.travel = 0.0;
   g.movable_fingers = false;
   g.mu = 0.0;
+  g.palm_force = kPusherForce;
+  g.palm_max_speed = kMoveScale / (substeps_ * dt_);  // a full action's speed: the interpolated target's
   gripper_ = std::make_unique<odekit::Gripper>(*world_, g);
 }
 
@@ -78,6 +81,7 @@ void Push::reset(uint64_t seed, std::span<float> obs) {
   if (!settled_) {
     odekit::WorldParams settle;  // always dWorldStep: the cache must not depend on a seed
     settle.max_correcting_vel = kSettleCorrectingVel;
+    settle.redo_failed_lcp = true;
     build_scene(settle, kSettleInflate);
     for (int k = 0; k < static_cast<int>(kSettleTime / kSettleDt); ++k) {
       gripper_->drive(kPalmStart, kSettleDt);

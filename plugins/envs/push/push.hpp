@@ -41,6 +41,9 @@ class Push final : public sdk::Env {
   static constexpr std::array<double, 3> kPalmStart{0.0, 0.3, 0.05};
   static constexpr double kFingerOffsetY = -0.08, kFingerLength = 0.2;
   static constexpr double kMoveScale = 0.05;  // action units [m]
+  // Force limit of the pusher's drive per axis [N]: pushing all three blocks takes 8.8 N of
+  // friction, a full reversal of the free pusher 10 N; it cannot crush a block into a wall.
+  static constexpr double kPusherForce = 30.0;
 
   explicit Push(const sdk::Context& ctx);
   ~Push() override;

@@ -10,3 +10,8 @@ siglab_add_test(siglab_ode_rates_test
   SOURCES demonstrator_test.cpp
   LINK ${ODE_TASKS}
   LABELS "unit;slow")
+# Push and Extraction under 10,000 random steps each: contacts, block speeds, palm and finger limits.
+siglab_add_test(siglab_ode_limits_test
+  SOURCES tabletop_limits_test.cpp
+  LINK siglab_extraction_core siglab_push_core
+  LABELS "unit;slow")

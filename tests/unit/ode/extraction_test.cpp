@@ -88,5 +88,5 @@ TEST_CASE("extraction: the open gripper stays clear of the blocks at reset", "[o
 TEST_CASE("extraction golden trajectory", "[ode][extraction][determinism]") {
   // Changes only on purpose (new dynamics, geometry or RNG use); same build, same machine kind.
   CEnv env(api());
-  CHECK(siglab::test::trajectory_hash(env, 2026, 200) == 0x6056901675705852ull);
+  CHECK(siglab::test::trajectory_hash(env, 2026, 200) == 0x13bf5504a4f929f6ull);
 }
