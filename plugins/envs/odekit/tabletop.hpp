@@ -17,7 +17,7 @@ void add_table_with_walls(World& world, double half_x, double half_y, double wal
 
 // One control step of `substeps` physics steps of `dt`: the palm target moves linearly from
 // `from` to `to` (as MuJoCo's interpolated position servos did in the original tasks), and the
-// kinematic palm lands exactly on each intermediate point.
+// force-limited palm lands exactly on each intermediate point unless something holds it back.
 void run_control_step(World& world, Gripper& gripper, const Vec3& from, const Vec3& to, int substeps, double dt);
 
 // Observation: gripper [x, y, z, yaw, finger0, finger1] relative to its start (yaw is always 0:

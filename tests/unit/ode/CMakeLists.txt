@@ -5,7 +5,7 @@ siglab_add_test(siglab_ode_test
   SOURCES odekit_test.cpp navigation_test.cpp extraction_test.cpp push_test.cpp env_abi_test.cpp scene_test.cpp
   LINK ${ODE_TASKS} Threads::Threads
   LABELS unit)
-# Seeded success-rate checks: 50 episodes per task and policy.
+# Seeded success-rate checks: 100 episodes from each of two seed ranges per task and policy.
 siglab_add_test(siglab_ode_rates_test
   SOURCES demonstrator_test.cpp
   LINK ${ODE_TASKS}

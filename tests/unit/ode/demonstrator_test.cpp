@@ -1,4 +1,5 @@
-// Success rates over 50 seeded episodes: every demonstrator >= 90%, a uniform random policy <= 5%.
+// Success rates over 100 seeded episodes from each of two seed ranges (100-199 and 1000-1099):
+// every demonstrator >= 90%, a uniform random policy <= 5%, in each range.
 #include "env_harness.hpp"
 #include "extraction.hpp"
 #include "navigation.hpp"
@@ -10,20 +11,24 @@ using siglab::envs::Extraction;
 using siglab::envs::Navigation;
 using siglab::envs::Push;
 
-TEMPLATE_TEST_CASE("the demonstrator succeeds in at least 90% of 50 seeded episodes", "[ode][demo][slow]",
+TEMPLATE_TEST_CASE("the demonstrator succeeds in at least 90% of 100 seeded episodes, twice", "[ode][demo][slow]",
                    Navigation, Extraction, Push) {
   siglab::test::CEnv env(siglab::sdk::detail::env_table<TestType>());
-  const double rate = siglab::test::success_rate(env, 50, true);
-  INFO(TestType::name << " demonstrator success " << rate);
-  CHECK(rate >= 0.9);
-  WARN(TestType::name << " demonstrator success " << rate);
+  for (uint64_t first_seed : {100u, 1000u}) {
+    const double rate = siglab::test::success_rate(env, 100, true, first_seed);
+    INFO(TestType::name << " demonstrator success " << rate << " (seeds from " << first_seed << ")");
+    CHECK(rate >= 0.9);
+    WARN(TestType::name << " demonstrator success " << rate << " (seeds from " << first_seed << ")");
+  }
 }
 
-TEMPLATE_TEST_CASE("a uniform random policy succeeds in at most 5% of 50 seeded episodes", "[ode][random][slow]",
+TEMPLATE_TEST_CASE("a uniform random policy succeeds in at most 5% of 100 seeded episodes, twice", "[ode][random][slow]",
                    Navigation, Extraction, Push) {
   siglab::test::CEnv env(siglab::sdk::detail::env_table<TestType>());
-  const double rate = siglab::test::success_rate(env, 50, false);
-  INFO(TestType::name << " random success " << rate);
-  CHECK(rate <= 0.05);
-  WARN(TestType::name << " random success " << rate);
+  for (uint64_t first_seed : {100u, 1000u}) {
+    const double rate = siglab::test::success_rate(env, 100, false, first_seed);
+    INFO(TestType::name << " random success " << rate << " (seeds from " << first_seed << ")");
+    CHECK(rate <= 0.05);
+    WARN(TestType::name << " random success " << rate << " (seeds from " << first_seed << ")");
+  }
 }
