@@ -120,19 +120,26 @@ void check_palm_box(const Extremes& e, const odekit::Vec3& lo, const odekit::Vec
   CHECK(e.palm_turn <= kTurnTol);
 }
 
+// 10,000 random steps of a fresh Task; checks what holds for both tasks and prints the figures.
+template <class Task>
+Extremes checked_random_play(uint64_t seed) {
+  Task env{default_context()};
+  const uint64_t messages = odekit::message_count();
+  const Extremes e = random_play(env, 10000, seed);
+  report(Task::name, e);
+  CHECK(odekit::message_count() == messages);  // no ODE message: every failed LCP was redone
+  CHECK(e.lasting_depth <= kDepthTol);
+  return e;
+}
+
 }  // namespace
 
 TEST_CASE("push under 10,000 random steps: no crushed or ejected block, palm within its box",
           "[ode][push][physics][limits]") {
-  Push env{default_context()};
-  const uint64_t messages = odekit::message_count();
-  const Extremes e = random_play(env, 10000, 7);
-  report("push", e);
-  CHECK(odekit::message_count() == messages);  // no ODE message: every failed LCP was redone
+  const Extremes e = checked_random_play<Push>(7);
   // A pushed block moves with the pusher, at most 0.5 m/s per axis (0.71 m/s diagonally); 10%
   // over that allows for a block spun off the pusher's corner. (Kinematic pusher: 2.1 m/s.)
   CHECK(e.block_speed <= 1.1 * std::sqrt(2.0) * Push::kMoveScale / 0.1);
-  CHECK(e.lasting_depth <= kDepthTol);
   check_palm_box(e, {-0.4, -0.4, 0.0}, {0.4, 0.4, 0.0});
   CHECK(e.finger_low == 0.0);  // fixed plates
   CHECK(e.finger_high == 0.0);
@@ -140,17 +147,12 @@ TEST_CASE("push under 10,000 random steps: no crushed or ejected block, palm wit
 
 TEST_CASE("extraction under 10,000 random steps: no crushed or ejected block, palm and fingers within limits",
           "[ode][extraction][physics][limits]") {
-  Extraction env{default_context()};
-  const uint64_t messages = odekit::message_count();
-  const Extremes e = random_play(env, 10000, 11);
-  report("extraction", e);
-  CHECK(odekit::message_count() == messages);
+  const Extremes e = checked_random_play<Extraction>(11);
   // The palm moves at most 0.2 m/s per axis (0.35 m/s diagonally), but a block knocked over falls
   // faster: its centre drops from 0.12 m to 0.015 m, at most sqrt(2 g 0.105) = 1.44 m/s. The
   // bound is that plus the palm's speed.
   CHECK(e.block_speed <= std::sqrt(2 * 9.81 * (Extraction::kRestZ - 0.5 * Extraction::kBlockSize[0])) +
                              std::sqrt(2.0) * Extraction::kMoveScale / 0.1);
-  CHECK(e.lasting_depth <= kDepthTol);
   check_palm_box(e, {-0.4, -0.4, -0.05}, {0.4, 0.4, 0.15});
   CHECK(e.finger_low >= -kFingerTol);
   CHECK(e.finger_high <= Extraction::kTravel + kFingerTol);
