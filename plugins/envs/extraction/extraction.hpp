@@ -2,18 +2,13 @@
 // gripper (MCAC's ObjExtraction, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
-#include <odekit/scene.hpp>
-#include <odekit/tabletop.hpp>
-
-#include <siglab/sdk/components.hpp>
-#include <siglab/sdk/random.hpp>
+#include <odekit/tabletop_env.hpp>
 
 #include <array>
-#include <memory>
 
 namespace siglab::envs {
 
-class Extraction final : public sdk::Env {
+class Extraction final : public odekit::TabletopEnv {
  public:
   static constexpr const char* name = "extraction";
   static constexpr const char* version = "1.0.0";
@@ -49,44 +44,19 @@ class Extraction final : public sdk::Env {
   static constexpr double kPalmForce = 30.0;
 
   explicit Extraction(const sdk::Context& ctx);
-  ~Extraction() override;
 
-  sdk::EnvSpec spec() const override;
-  void reset(uint64_t seed, std::span<float> obs) override;
-  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   void demo_act(std::span<float> act) override;
-  // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
-  const void* extension(const char* id) const override { return scene_.get(id); }
-  // Checkpoints: the bodies' dynamic state, the palm target, step count and RNG. Exact: a loaded
-  // instance continues bit for bit like the saved one (dWorldStep keeps no other state).
-  std::vector<uint8_t> save_state() const override;
-  void load_state(std::span<const uint8_t> bytes) override;
-
-  // For tests: the scene after reset.
-  odekit::World& world() { return *world_; }
-  odekit::Gripper& gripper() { return *gripper_; }
-  const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
 
  private:
-  void scene(std::vector<siglab_scene_shape>& out) const;
+  void task_spec(sdk::EnvSpec& s) const override;
+  void build_episode() override;
+  void build_for_load() override { build_scene(0.0, -0.1); }
+  // a[3]: the fingers' closing target.
+  void apply_rest(std::span<const double> a) override;
+  sdk::StepResult score() const override;
   void build_scene(double red_x, double row_y);
-  void observe(std::span<float> obs) const;
-  void require_running(const char* what) const;
 
-  sdk::Host host_;
-  uint32_t horizon_;
-  int substeps_;
-  double dt_;
   double finger_force_;
-  odekit::WorldParams world_params_;
-  sdk::Rng rng_;
-  std::unique_ptr<odekit::World> world_;
-  std::unique_ptr<odekit::Gripper> gripper_;
-  std::array<odekit::Box, 3> blocks_{};
-  odekit::Vec3 target_{};  // palm target, world frame
-  uint32_t steps_ = 0;
-  bool done_ = false;
-  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs

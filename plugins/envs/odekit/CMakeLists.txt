@@ -5,6 +5,7 @@ add_library(siglab_odekit STATIC
   bodies.cpp
   gripper.cpp
   tabletop.cpp
+  tabletop_env.cpp
   scene.cpp
   panda.cpp
   arm_controller.cpp

@@ -1,7 +1,5 @@
 #include "push.hpp"
 
-#include <odekit/config.hpp>
-#include <odekit/state.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,51 +15,31 @@ constexpr double kNoise = 0.004, kAlignTol = 1e-3, kPushUntil = 0.1, kRetractTip
 // contact: each block then stays its own ODE island until pushed (dWorldStep ran 5x faster).
 constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.05, kSettleInflate = 0.003;
 
+constexpr uint32_t kStateMagic = 0x50534832;  // "PSH2": the expert's block after the gripper
+
+constexpr odekit::TabletopTask kTask{.name = Push::name, .magic = kStateMagic, .act_dim = 2, .move_axes = 2,
+                                     .move_scale = Push::kMoveScale, .palm_start = Push::kPalmStart,
+                                     .low = {-kLimit, -kLimit, 0.0}, .high = {kLimit, kLimit, 0.0},
+                                     .default_horizon = 150};
+
 }  // namespace
 
-Push::Push(const sdk::Context& ctx)
-    : host_(ctx.host()),
-      horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 150, 1, 100000))),
-      substeps_(static_cast<int>(odekit::config_int(ctx.config(), "substeps", 20, 1, 1000))),
-      dt_(odekit::config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)) {
-  const int iterations = static_cast<int>(odekit::config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
-  world_params_.redo_failed_lcp = true;  // every body here comes from World::create_body
-  if (iterations > 0) {
-    world_params_.solver = odekit::Solver::kQuickStep;
-    world_params_.quickstep_iterations = iterations;
-  }
-}
+Push::Push(const sdk::Context& ctx) : TabletopEnv(ctx, kTask) {}
 
-Push::~Push() {
-  gripper_.reset();
-  world_.reset();
-}
-
-sdk::EnvSpec Push::spec() const {
-  sdk::EnvSpec s;
-  s.obs_dim = 27;
-  s.act_dim = 2;
-  s.horizon = horizon_;
-  s.act_low.assign(2, -1.0f);
-  s.act_high.assign(2, 1.0f);
+void Push::task_spec(sdk::EnvSpec& s) const {
   s.reward_levels = {-3.0f, -2.0f, -1.0f, 0.0f};
   s.level_terminal = {0, 0, 0, 1};
   s.level_success = {0, 0, 0, 1};
-  s.has_demonstrator = true;
   s.demo_episodes = 500;  // MCAC's count for this task (algorithms.md)
-  s.control_dt = substeps_ * dt_;
-  return s;
 }
 
 void Push::build_scene(const odekit::WorldParams& params, double inflate) {
-  gripper_.reset();
-  world_ = std::make_unique<odekit::World>(params, &host_);
+  make_world(params);
   odekit::add_table_with_walls(*world_, 0.6, 0.45, 0.1, 0.0);
   for (int i = 0; i < 3; ++i)
     blocks_[i] = odekit::add_box(*world_, {kBlockSize[0] + inflate, kBlockSize[1] + inflate, kBlockSize[2]}, kBlockMass,
                                  {kBlockX[i], kBlockY, 0.5 * kBlockSize[2]}, kBlockMu);
-  odekit::GripperParams g;
-  g.start = kPalmStart;
+  odekit::GripperParams g = gripper_params();
   g.finger_size = {0.02, kFingerLength, 0.04};
   g.finger_offset_y = kFingerOffsetY;
   g.open_gap = 0.02;
@@ -69,12 +47,10 @@ void Push::build_scene(const odekit::WorldParams& params, double inflate) {
   g.movable_fingers = false;
   g.mu = 0.0;
   g.palm_force = kPusherForce;
-  g.palm_max_speed = kMoveScale / (substeps_ * dt_);  // a full action's speed: the interpolated target's
   gripper_ = std::make_unique<odekit::Gripper>(*world_, g);
 }
 
-void Push::reset(uint64_t seed, std::span<float> obs) {
-  rng_.reseed(seed);
+void Push::build_episode() {
   // The reset is deterministic, so the settling phase runs once per instance and its result is
   // cached. dWorldStep keeps no state between steps but the bodies', so a fresh world given the
   // settled body states continues exactly as the settling world would have.
@@ -91,19 +67,9 @@ void Push::reset(uint64_t seed, std::span<float> obs) {
     for (int i = 0; i < 3; ++i) s[i] = odekit::body_state(blocks_[i].body);
     settled_ = s;
   }
-  build_scene(world_params_, 0.0);
-  world_->seed_rand(seed);
+  build_scene(world_params(), 0.0);
   for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, (*settled_)[i]);
-  target_ = kPalmStart;
-  steps_ = 0;
   expert_block_ = 0;
-  done_ = false;
-  observe(obs);
-}
-
-void Push::require_running(const char* what) const {
-  if (!world_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("push: ") + what + " before reset");
-  if (done_) throw sdk::Error(SIGLAB_E_BAD_STATE, std::string("push: ") + what + " after the episode ended");
 }
 
 bool Push::block_done(const odekit::Vec3& p) { return std::abs(p[1]) > 0.075 && std::abs(p[0]) < 0.2; }
@@ -116,31 +82,12 @@ int Push::blocks_done() const {
 
 double Push::tip_y() const { return gripper_->palm()[1] + kFingerOffsetY - 0.5 * kFingerLength; }
 
-sdk::StepResult Push::step(std::span<const float> act, std::span<float> next_obs) {
-  require_running("step");
-  const double ax = std::clamp(static_cast<double>(act[0]), -1.0, 1.0);
-  const double ay = std::clamp(static_cast<double>(act[1]), -1.0, 1.0);
-  const odekit::Vec3 lo{kPalmStart[0] - kLimit, kPalmStart[1] - kLimit, kPalmStart[2]};
-  const odekit::Vec3 hi{kPalmStart[0] + kLimit, kPalmStart[1] + kLimit, kPalmStart[2]};
-  const odekit::Vec3 next =
-      odekit::clip({target_[0] + kMoveScale * ax, target_[1] + kMoveScale * ay, target_[2]}, lo, hi);
-  odekit::run_control_step(*world_, *gripper_, target_, next, substeps_, dt_);
-  target_ = next;
-  ++steps_;
-  bool finite = gripper_->finite();
-  for (const auto& b : blocks_) finite = finite && odekit::finite_state(b.body);
-  if (!finite) {
-    done_ = true;
-    throw sdk::Error(SIGLAB_E_NUMERIC, "push: the simulation diverged (non-finite state); reset the episode");
-  }
-  observe(next_obs);
+sdk::StepResult Push::score() const {
   const int n = blocks_done();
   sdk::StepResult r;
   r.success = n == 3;
   r.reward = static_cast<float>(n - 3);
   r.terminated = r.success;
-  r.truncated = !r.terminated && steps_ >= horizon_;
-  done_ = r.terminated || r.truncated;
   return r;
 }
 
@@ -158,63 +105,9 @@ void Push::demo_act(std::span<float> act) {
     else ++expert_block_;
   }
   for (int i = 0; i < 2; ++i)
-    act[i] = static_cast<float>(std::clamp((u[i] + rng_.normal(0.0, kNoise)) / kMoveScale, -1.0, 1.0));
+    act[i] = static_cast<float>(std::clamp((u[i] + rng().normal(0.0, kNoise)) / kMoveScale, -1.0, 1.0));
 }
 
-namespace {
-constexpr uint32_t kStateMagic = 0x50534831;  // "PSH1"
-}  // namespace
-
-std::vector<uint8_t> Push::save_state() const {
-  odekit::StateWriter out;
-  out.put(kStateMagic);
-  out.put(static_cast<uint8_t>(world_ ? 1 : 0));
-  if (world_) {
-    out.put(steps_);
-    out.put(static_cast<uint8_t>(done_));
-    out.put(expert_block_);
-    out.put(target_);
-    out.put(rng_);
-    out.put(world_->rand_state());
-    for (const auto& b : blocks_) out.put(odekit::body_state(b.body));
-    gripper_->save(out);
-  }
-  return out.take();
-}
-
-void Push::load_state(std::span<const uint8_t> bytes) {
-  odekit::StateReader in(bytes, "push");
-  if (in.get<uint32_t>() != kStateMagic) throw sdk::Error(SIGLAB_E_INVALID_ARGUMENT, "push state: not a push checkpoint");
-  if (in.get<uint8_t>() == 0) {
-    in.finish();
-    gripper_.reset();
-    world_.reset();
-    return;
-  }
-  const auto steps = in.get<uint32_t>();
-  const bool done = in.get<uint8_t>() != 0;
-  const auto expert_block = in.get<int>();
-  const auto target = in.get<odekit::Vec3>();
-  const auto rng = in.get<sdk::Rng>();
-  const auto rand_state = in.get<unsigned long>();
-  std::array<odekit::BodyState, 3> blocks;
-  for (auto& b : blocks) b = in.get<odekit::BodyState>();
-  build_scene(world_params_, 0.0);
-  for (int i = 0; i < 3; ++i) odekit::set_body_state(blocks_[i].body, blocks[i]);
-  gripper_->load(in);
-  in.finish();
-  world_->set_rand_state(rand_state);
-  steps_ = steps;
-  done_ = done;
-  expert_block_ = std::clamp(expert_block, 0, 3);
-  target_ = target;
-  rng_ = rng;
-}
-
-void Push::observe(std::span<float> obs) const { odekit::write_tabletop_obs(*gripper_, blocks_, obs); }
-
-void Push::scene(std::vector<siglab_scene_shape>& out) const {
-  if (world_) odekit::collect_scene(*world_, out);
-}
+void Push::load_rest(odekit::StateReader& in) { expert_block_ = std::clamp(in.get<int>(), 0, 3); }
 
 }  // namespace siglab::envs

@@ -2,19 +2,14 @@
 // with the "denser" -3..0 reward, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
-#include <odekit/scene.hpp>
-#include <odekit/tabletop.hpp>
-
-#include <siglab/sdk/components.hpp>
-#include <siglab/sdk/random.hpp>
+#include <odekit/tabletop_env.hpp>
 
 #include <array>
-#include <memory>
 #include <optional>
 
 namespace siglab::envs {
 
-class Push final : public sdk::Env {
+class Push final : public odekit::TabletopEnv {
  public:
   static constexpr const char* name = "push";
   static constexpr const char* version = "1.0.0";
@@ -46,18 +41,8 @@ class Push final : public sdk::Env {
   static constexpr double kPusherForce = 30.0;
 
   explicit Push(const sdk::Context& ctx);
-  ~Push() override;
 
-  sdk::EnvSpec spec() const override;
-  void reset(uint64_t seed, std::span<float> obs) override;
-  sdk::StepResult step(std::span<const float> act, std::span<float> next_obs) override;
   void demo_act(std::span<float> act) override;
-  // The scene extension (siglab.env.scene/1): shapes of the current state, for drawing.
-  const void* extension(const char* id) const override { return scene_.get(id); }
-  // Checkpoints: the bodies' dynamic state, the pusher target, step count, expert progress and
-  // RNG. Exact, as for Extraction.
-  std::vector<uint8_t> save_state() const override;
-  void load_state(std::span<const uint8_t> bytes) override;
 
   // A block counts as done when |y| > 0.075 and |x| < 0.2.
   static bool block_done(const odekit::Vec3& p);
@@ -65,31 +50,18 @@ class Push final : public sdk::Env {
   // y of the pusher's front end (its -y tip), world frame.
   double tip_y() const;
 
-  odekit::World& world() { return *world_; }
-  odekit::Gripper& gripper() { return *gripper_; }
-  const std::array<odekit::Box, 3>& blocks() const { return blocks_; }
-
  private:
-  void scene(std::vector<siglab_scene_shape>& out) const;
+  void task_spec(sdk::EnvSpec& s) const override;
+  void build_episode() override;
+  void build_for_load() override { build_scene(world_params(), 0.0); }
+  sdk::StepResult score() const override;
+  // The expert's current block.
+  void save_rest(odekit::StateWriter& out) const override { out.put(expert_block_); }
+  void load_rest(odekit::StateReader& in) override;
   void build_scene(const odekit::WorldParams& params, double inflate);
-  void observe(std::span<float> obs) const;
-  void require_running(const char* what) const;
 
-  sdk::Host host_;
-  uint32_t horizon_;
-  int substeps_;
-  double dt_;
-  odekit::WorldParams world_params_;
-  sdk::Rng rng_;
-  std::unique_ptr<odekit::World> world_;
-  std::unique_ptr<odekit::Gripper> gripper_;
-  std::array<odekit::Box, 3> blocks_{};
   std::optional<std::array<odekit::BodyState, 3>> settled_;  // the blocks after the settling phase
-  odekit::Vec3 target_{};
-  uint32_t steps_ = 0;
   int expert_block_ = 0;
-  bool done_ = false;
-  odekit::SceneExtension scene_{[this](std::vector<siglab_scene_shape>& out) { scene(out); }};
 };
 
 }  // namespace siglab::envs
