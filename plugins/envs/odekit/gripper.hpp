@@ -4,13 +4,15 @@
 // with a force limit (an LMotor): every substep it is commanded the velocity that lands it on the
 // commanded point, capped at `palm_max_speed` per axis, and it gets there exactly unless
 // something resists with more than `palm_force`. It does not turn (a large rotational inertia,
-// and drive() sets it upright each substep). A kinematic palm
-// (the first version) could not be stopped: it crushed blocks into walls and each other by
-// centimetres and ejected them at several times its own speed. The two fingers are thin boxes either side of the palm
-// along x, their long side along -y (the approach direction). With movable fingers each finger
-// is a dynamic body on a slider joint attached as (finger, palm), so the slider position is the
-// finger's closing travel (0 = fully open), driven by a velocity motor with a force limit: the
-// squeeze force is bounded and a finger yields when pushed harder. With fixed fingers (a pusher)
+// and drive() sets it upright each substep). A kinematic palm (the first version) could not be
+// stopped: it crushed blocks into walls and each other by centimetres and ejected them at several
+// times its own speed.
+//
+// The two fingers are thin boxes either side of the palm along x, their long side along -y (the
+// approach direction). With movable fingers each finger is a dynamic body on a slider joint
+// attached as (finger, palm), so the slider position is the finger's closing travel (0 = fully
+// open), driven by a velocity motor with a force limit: the squeeze force is bounded and a finger
+// yields when pushed harder. With fixed fingers (a pusher)
 // the fingers are geoms on the palm itself. Gripper geoms collide only with kObject geoms.
 #pragma once
 
