@@ -203,3 +203,12 @@ TEMPLATE_TEST_CASE("an ODE task's checkpoint continues bit for bit, in the same 
   std::vector<uint8_t> garbage(state.size(), 0xab);
   CHECK(api->load_state(env.handle(), garbage.data(), garbage.size()) == SIGLAB_E_INVALID_ARGUMENT);
 }
+
+TEMPLATE_TEST_CASE("observations stay inside the bounds the spec declares", "[ode][abi][bounds]", Navigation,
+                   Extraction, Push) {
+  CEnv env(siglab::sdk::detail::env_table<TestType>());
+  REQUIRE(env.ok());
+  REQUIRE(env.spec().obs_low != nullptr);
+  CHECK(siglab::test::obs_bounds_violation(env, 10, false) == "");
+  CHECK(siglab::test::obs_bounds_violation(env, 3, true) == "");
+}

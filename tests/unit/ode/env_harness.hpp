@@ -92,6 +92,36 @@ inline uint64_t trajectory_hash(CEnv& env, uint64_t seed, int steps) {
   return h;
 }
 
+// The first observation entry outside the bounds the spec declares (ABI 1.2), over `episodes`
+// seeded episodes of the demonstrator or random actions, as "entry i = v at step t"; empty when
+// every observation stayed inside them (or the spec declares none).
+inline std::string obs_bounds_violation(CEnv& env, int episodes, bool demo, uint64_t first_seed = 300) {
+  const siglab_env_spec& spec = env.spec();
+  if (spec.obs_low == nullptr || spec.obs_high == nullptr) return "";
+  sdk::Rng rng(first_seed);
+  auto check = [&](int t) -> std::string {
+    for (uint32_t i = 0; i < spec.obs_dim; ++i)
+      if (!(env.obs[i] >= spec.obs_low[i] && env.obs[i] <= spec.obs_high[i]))
+        return "entry " + std::to_string(i) + " = " + std::to_string(env.obs[i]) + " at step " + std::to_string(t);
+    return "";
+  };
+  for (int e = 0; e < episodes; ++e) {
+    if (env.reset(first_seed + e) != SIGLAB_OK) throw std::runtime_error(env.last_error());
+    int t = 0;
+    if (auto v = check(t); !v.empty()) return v;
+    do {
+      if (demo) {
+        if (env.demo() != SIGLAB_OK) throw std::runtime_error(env.last_error());
+      } else {
+        env.random_action(rng);
+      }
+      if (env.step() != SIGLAB_OK) throw std::runtime_error(env.last_error());
+      if (auto v = check(++t); !v.empty()) return v;
+    } while (!env.ended());
+  }
+  return "";
+}
+
 // Fraction of `episodes` seeded episodes that end in success, with the demonstrator or uniform
 // random actions.
 inline double success_rate(CEnv& env, int episodes, bool demo, uint64_t first_seed = 100) {
