@@ -28,6 +28,7 @@ add_library(siglab_db STATIC
   merge.cpp
   migrations.cpp
   run_keys.cpp
+  run_resume.cpp
   run_writer.cpp
   sqlite_stmt.cpp
   ${SIGLAB_DB_SQL_SOURCES})

@@ -63,6 +63,15 @@ struct RunInfo {
 };
 
 enum class RunStatus { Running, Finished, Failed, Interrupted };
+
+// Where one run's rows stood when a checkpoint was taken: the last events, episodes and timings
+// row ids written by then, and the last timestep with a complete log period of scalars. Rows past
+// them were written after the checkpoint; a resume removes them, and the continuation writes
+// them again (run_resume.cpp).
+struct RowMarks {
+  int64_t event_id = 0, episode_id = 0, timing_rowid = 0;
+  int64_t scalars_through = 0;
+};
 enum class EpisodeKind { Train, Eval, Demo };
 
 // The writer of one run. Rows are buffered in memory and written by flush() in one
@@ -72,6 +81,8 @@ enum class EpisodeKind { Train, Eval, Demo };
 class RunWriter {
  public:
   RunWriter(Database& db, const RunInfo& info);  // inserts the runs row, status 'running'
+  // Writes into an existing run (a resume, after resume_run put its row back to 'running').
+  RunWriter(Database& db, int64_t run_id);
   ~RunWriter();                                  // flushes what is buffered (never throws)
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -83,12 +94,38 @@ class RunWriter {
                bool success);
   void timing(int64_t timestep, std::string_view phase, double seconds);  // wall-clock, kept apart
   void flush(int64_t env_steps);
+  // Flushes, then where this run's rows stand (for a checkpoint); scalars_through is left 0.
+  RowMarks flush_marks(int64_t env_steps);
   // Final status; flushes first. reason is stored for failed/interrupted runs.
   void finish(RunStatus status, std::string_view reason, int64_t env_steps);
+  // Leaves the run's row as it is: nothing buffered is written, and destruction does not mark it
+  // failed (a resume that was refused before it changed anything).
+  void detach();
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// What a resume needs from a stored run.
+struct StoredRun {
+  int64_t run_id = 0;
+  std::string status, config_json, plugins_json, run_key;
+  int64_t env_steps = 0;
+};
+// The run's row; DbError naming the file if there is none.
+StoredRun stored_run(const Database& db, int64_t run_id);
+// The newest run with this sweep key that has not finished, if any (0: none).
+int64_t latest_unfinished_run(const Database& db, const std::string& run_key);
+
+// Where a run's rows stand now (what RunWriter::flush_marks reports).
+RowMarks row_marks(sqlite3* db, const std::string& path, int64_t run_id);
+
+// Puts a stopped run back to work from a checkpoint, in one transaction: removes the rows written
+// after `marks` (resume events excepted: each resume stays on record), sets the row back to
+// 'running' (no failure reason, no finish time, env_steps of the checkpoint) and adds an event of
+// kind 'resume' at `timestep`. A finished run is refused.
+void resume_run(Database& db, int64_t run_id, const RowMarks& marks, int64_t timestep, int64_t env_steps,
+                const std::string& payload_json);
 
 }  // namespace siglab::db

@@ -310,6 +310,13 @@ RunWriter::RunWriter(Database& db, const RunInfo& info)
   }
 }
 
+RunWriter::RunWriter(Database& db, int64_t run_id) : impl_(std::make_unique<Impl>(db.handle(), db.path())) {
+  const StoredRun stored = stored_run(db, run_id);
+  if (stored.status == "finished") throw DbError(db.path() + ": run " + std::to_string(run_id) + " has finished");
+  impl_->run_id = run_id;
+  impl_->last_env_steps = stored.env_steps;
+}
+
 // A writer destroyed without finish() means the trainer left by an exception (or forgot): the
 // run is marked failed so it does not sit as 'running' until its heartbeat goes stale.
 RunWriter::~RunWriter() {
@@ -374,6 +381,13 @@ void RunWriter::timing(int64_t timestep, std::string_view phase, double seconds)
 void RunWriter::flush(int64_t env_steps) {
   impl_->check_open("flush");
   impl_->write(env_steps, nullptr, {});
+}
+
+void RunWriter::detach() { impl_->finished = true; }
+
+RowMarks RunWriter::flush_marks(int64_t env_steps) {
+  flush(env_steps);
+  return row_marks(impl_->db, impl_->path, impl_->run_id);
 }
 
 void RunWriter::finish(RunStatus status, std::string_view reason, int64_t env_steps) {

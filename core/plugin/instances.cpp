@@ -60,6 +60,49 @@ const void* Instance::extension(const char* id) const {
   }
 }
 
+namespace {
+
+// save_state and load_state sit at a different place in each kind's table.
+struct StateCalls {
+  siglab_status (*save)(siglab_instance*, void*, size_t, size_t*);
+  siglab_status (*load)(siglab_instance*, const void*, size_t);
+};
+
+template <class Api>
+StateCalls state_calls_of(const void* api) {
+  const auto* a = static_cast<const Api*>(api);
+  return {a->save_state, a->load_state};
+}
+
+StateCalls state_calls(const Component& c) {
+  switch (c.kind()) {
+    case SIGLAB_KIND_ENV: return state_calls_of<siglab_env_api>(c.c->api);
+    case SIGLAB_KIND_ALGORITHM: return state_calls_of<siglab_algorithm_api>(c.c->api);
+    case SIGLAB_KIND_GENERATOR: return state_calls_of<siglab_generator_api>(c.c->api);
+    default: return {nullptr, nullptr};
+  }
+}
+
+}  // namespace
+
+std::vector<uint8_t> Instance::save_state() const {
+  const StateCalls calls = state_calls(component_);
+  if (!calls.save) throw PluginError(label() + ": save_state: not in its table");
+  size_t needed = 0;
+  const siglab_status probe = calls.save(handle_, nullptr, 0, &needed);
+  if (probe != SIGLAB_E_BUFFER_TOO_SMALL && probe != SIGLAB_OK) check(probe, "save_state");
+  std::vector<uint8_t> bytes(needed);
+  check(calls.save(handle_, bytes.data(), bytes.size(), &needed), "save_state");
+  bytes.resize(needed);
+  return bytes;
+}
+
+void Instance::load_state(std::span<const uint8_t> bytes) {
+  const StateCalls calls = state_calls(component_);
+  if (!calls.load) throw PluginError(label() + ": load_state: not in its table");
+  check(calls.load(handle_, bytes.data(), bytes.size()), "load_state");
+}
+
 void Instance::check(siglab_status status, const char* call) const {
   if (status == SIGLAB_OK) return;
   const char* message = head_of(component_)->last_error(handle_);

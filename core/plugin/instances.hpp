@@ -7,7 +7,10 @@
 
 #include <siglab/sdk/types.hpp>
 
+#include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 namespace siglab::plugin {
 
@@ -23,6 +26,10 @@ class Instance {
   std::string label() const;  // "algorithm 'sac'"
   // An optional capability by id ("siglab.env.scene/1"), or NULL if the plugin does not offer it.
   const void* extension(const char* id) const;
+  // The instance's opaque checkpoint state (save_state / load_state of its table); a plugin that
+  // cannot, or a state it refuses, is a PluginError naming the component.
+  std::vector<uint8_t> save_state() const;
+  void load_state(std::span<const uint8_t> bytes);
 
  protected:
   // Creates the instance; throws PluginError("algorithm 'sac': <the plugin's reason>").

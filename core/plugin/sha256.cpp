@@ -1,6 +1,7 @@
 // FIPS 180-4 SHA-256, written out because no Debian crypto library is otherwise needed.
 #include "plugin/sha256.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -42,42 +43,73 @@ void compress(std::array<uint32_t, 8>& h, const uint8_t* block) {
   h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += k;
 }
 
+// Streaming SHA-256: whole blocks are compressed as they arrive, the rest waits in `pending`.
+class Hasher {
+ public:
+  void update(const uint8_t* data, size_t n) {
+    total_ += n;
+    while (n > 0) {
+      if (fill_ == 0 && n >= 64) {
+        compress(h_, data);
+        data += 64;
+        n -= 64;
+        continue;
+      }
+      const size_t take = std::min(n, size_t(64) - fill_);
+      std::copy(data, data + take, pending_ + fill_);
+      fill_ += take;
+      data += take;
+      n -= take;
+      if (fill_ == 64) {
+        compress(h_, pending_);
+        fill_ = 0;
+      }
+    }
+  }
+  std::string hex() {
+    // Padding: 0x80, zeros, then the bit length big-endian, to a multiple of 64 bytes.
+    uint8_t tail[128] = {};
+    std::copy(pending_, pending_ + fill_, tail);
+    tail[fill_] = 0x80;
+    const size_t tail_len = fill_ + 1 + 8 <= 64 ? 64 : 128;
+    const uint64_t bits = total_ * 8;
+    for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = uint8_t(bits >> (8 * i));
+    for (size_t off = 0; off < tail_len; off += 64) compress(h_, tail + off);
+    std::string out;
+    char piece[9];
+    for (uint32_t word : h_) {
+      std::snprintf(piece, sizeof piece, "%08x", word);
+      out += piece;
+    }
+    return out;
+  }
+
+ private:
+  std::array<uint32_t, 8> h_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  uint8_t pending_[64] = {};
+  size_t fill_ = 0;
+  uint64_t total_ = 0;
+};
+
 }  // namespace
 
 std::string sha256_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read file to hash it");
-  std::array<uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                               0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::vector<uint8_t> buffer(1 << 16);
-  uint64_t total = 0;
-  size_t pending = 0;  // bytes of an incomplete block kept at the front of buffer
-  while (true) {
-    in.read(reinterpret_cast<char*>(buffer.data() + pending), static_cast<std::streamsize>(buffer.size() - pending));
-    const size_t got = static_cast<size_t>(in.gcount());
-    total += got;
-    const size_t have = pending + got;
-    const size_t full = have / 64 * 64;
-    for (size_t off = 0; off < full; off += 64) compress(h, buffer.data() + off);
-    pending = have - full;
-    std::copy(buffer.begin() + full, buffer.begin() + have, buffer.begin());
-    if (got == 0) break;
+  Hasher h;
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    h.update(reinterpret_cast<const uint8_t*>(buffer.data()), static_cast<size_t>(in.gcount()));
   }
-  // Padding: 0x80, zeros, then the bit length big-endian, to a multiple of 64 bytes.
-  uint8_t tail[128] = {};
-  std::copy(buffer.begin(), buffer.begin() + pending, tail);
-  tail[pending] = 0x80;
-  const size_t tail_len = pending + 1 + 8 <= 64 ? 64 : 128;
-  const uint64_t bits = total * 8;
-  for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = uint8_t(bits >> (8 * i));
-  for (size_t off = 0; off < tail_len; off += 64) compress(h, tail + off);
-  std::string hex;
-  char piece[9];
-  for (uint32_t word : h) {
-    std::snprintf(piece, sizeof piece, "%08x", word);
-    hex += piece;
-  }
-  return hex;
+  return h.hex();
+}
+
+std::string sha256_bytes(std::span<const uint8_t> bytes) {
+  Hasher h;
+  h.update(bytes.data(), bytes.size());
+  return h.hex();
 }
 
 }  // namespace siglab::plugin

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 namespace siglab::rl {
@@ -108,6 +109,75 @@ size_t ReplayBuffer::bytes_allocated() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(obs_) + bytes(act_) + bytes(reward_) + bytes(next_obs_) + bytes(mask_) + bytes(mc_return_) +
          bytes(is_demo_) + bytes(is_imagined_) + bytes(episode_);
+}
+
+namespace {
+
+// The first n rows (of `width` values each) of a per-slot array.
+template <class T>
+void put_rows(nn::ByteWriter& w, const std::vector<T>& v, size_t n, size_t width) {
+  w.put_array(std::span<const T>(v.data(), n * width));
+}
+template <class T>
+void get_rows(nn::ByteReader& r, std::vector<T>& v, size_t n, size_t width) {
+  r.get_array(std::span<T>(v.data(), n * width));
+}
+
+}  // namespace
+
+void ReplayBuffer::save(nn::ByteWriter& w) const {
+  w.put<uint32_t>(obs_dim_);
+  w.put<uint32_t>(act_dim_);
+  w.put<uint64_t>(capacity_);
+  w.put<uint64_t>(protected_);
+  w.put<uint64_t>(head_);
+  w.put<uint64_t>(size_);
+  w.put<uint32_t>(episode_counter_);
+  put_rows(w, obs_, size_, obs_dim_);
+  put_rows(w, act_, size_, act_dim_);
+  put_rows(w, reward_, size_, 1);
+  put_rows(w, next_obs_, size_, obs_dim_);
+  put_rows(w, mask_, size_, 1);
+  put_rows(w, mc_return_, size_, 1);
+  put_rows(w, is_demo_, size_, 1);
+  put_rows(w, is_imagined_, size_, 1);
+  put_rows(w, episode_, size_, 1);
+  w.put_array(std::span<const size_t>(open_episode_));
+  w.put_array(std::span<const size_t>(demo_slots_));
+}
+
+void ReplayBuffer::load(nn::ByteReader& r) {
+  if (r.get<uint32_t>() != obs_dim_ || r.get<uint32_t>() != act_dim_ || r.get<uint64_t>() != capacity_)
+    throw std::runtime_error("replay buffer state of other dimensions or capacity");
+  ReplayBuffer next(obs_dim_, act_dim_, capacity_);
+  next.protected_ = r.get<uint64_t>();
+  next.head_ = r.get<uint64_t>();
+  next.size_ = r.get<uint64_t>();
+  next.episode_counter_ = r.get<uint32_t>();
+  if (next.size_ > capacity_ || next.protected_ > next.size_ || next.head_ > capacity_)
+    throw std::runtime_error("replay buffer state: inconsistent size, head or protected prefix");
+  get_rows(r, next.obs_, next.size_, obs_dim_);
+  get_rows(r, next.act_, next.size_, act_dim_);
+  get_rows(r, next.reward_, next.size_, 1);
+  get_rows(r, next.next_obs_, next.size_, obs_dim_);
+  get_rows(r, next.mask_, next.size_, 1);
+  get_rows(r, next.mc_return_, next.size_, 1);
+  get_rows(r, next.is_demo_, next.size_, 1);
+  get_rows(r, next.is_imagined_, next.size_, 1);
+  get_rows(r, next.episode_, next.size_, 1);
+  auto get_slots = [&](std::vector<size_t>& out) {
+    const uint64_t n = r.get<uint64_t>();
+    if (n > capacity_) throw std::runtime_error("replay buffer state: more slots listed than it holds");
+    out.resize(n);
+    // Read one by one (put_array's layout: the count, then the values), each slot checked.
+    for (auto& slot : out) {
+      slot = r.get<size_t>();
+      if (slot >= capacity_) throw std::runtime_error("replay buffer state: slot out of range");
+    }
+  };
+  get_slots(next.open_episode_);
+  get_slots(next.demo_slots_);
+  *this = std::move(next);
 }
 
 size_t ReplayBuffer::next_slot(size_t slot) const { return slot + 1 < capacity_ ? slot + 1 : protected_; }

@@ -3,6 +3,8 @@
 // sampling of single transitions or of windows of consecutive steps of one trajectory.
 #pragma once
 
+#include "nn/bytes.hpp"
+
 #include <siglab/abi/batch.h>
 #include <siglab/sdk/random.hpp>
 
@@ -47,6 +49,12 @@ class ReplayBuffer {
   uint32_t act_dim() const { return act_dim_; }
   // Bytes held by the per-slot arrays (what a 1M buffer really costs).
   size_t bytes_allocated() const;
+
+  // Checkpoints: every slot stored so far (slots fill from 0, so [0, size()) is what is held),
+  // the ring position, the protected prefix and the episode in progress. load requires a buffer
+  // of the same dims and capacity and replaces this one's contents whole, or throws and keeps them.
+  void save(nn::ByteWriter& w) const;
+  void load(nn::ByteReader& r);
 
   // Fills rows [first, first + n) of out (already resized) with n uniform samples of seq_len steps.
   // Requires size() > 0.

@@ -2,7 +2,11 @@
 // through siglab_host.report_scalar; the trainer reports its own the same way.
 #pragma once
 
+#include "nn/bytes.hpp"
+
 #include <map>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,7 +34,48 @@ class MetricAccumulator {
     return out;
   }
 
+ // Checkpoints: the period's sums and counts, and events not yet written.
+  void save(nn::ByteWriter& w) const {
+    w.put<uint64_t>(sums_.size());
+    for (const auto& [key, sc] : sums_) {
+      put_string(w, key);
+      w.put(sc.first);
+      w.put<int64_t>(sc.second);
+    }
+    w.put<uint64_t>(events_.size());
+    for (const auto& [kind, payload] : events_) {
+      put_string(w, kind);
+      put_string(w, payload);
+    }
+  }
+  void load(nn::ByteReader& r) {
+    std::map<std::string, std::pair<double, long>> sums;
+    for (uint64_t n = r.get<uint64_t>(); n > 0; --n) {
+      std::string key = get_string(r);
+      const double sum = r.get<double>();
+      sums[std::move(key)] = {sum, long(r.get<int64_t>())};
+    }
+    std::vector<std::pair<std::string, std::string>> events;
+    for (uint64_t n = r.get<uint64_t>(); n > 0; --n) {
+      std::string kind = get_string(r);
+      events.emplace_back(std::move(kind), get_string(r));
+    }
+    sums_ = std::move(sums);
+    events_ = std::move(events);
+  }
+
  private:
+  static void put_string(nn::ByteWriter& w, const std::string& s) {
+    w.put_array(std::span<const char>(s.data(), s.size()));
+  }
+  static std::string get_string(nn::ByteReader& r) {
+    const uint64_t n = r.get<uint64_t>();
+    if (n > (uint64_t(1) << 24)) throw std::runtime_error("state: a metric name longer than 16 MiB");
+    std::string s(n, '\0');
+    for (auto& c : s) c = r.get<char>();
+    return s;
+  }
+
   std::map<std::string, std::pair<double, long>> sums_;
   std::vector<std::pair<std::string, std::string>> events_;
 };

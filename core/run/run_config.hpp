@@ -30,6 +30,7 @@ struct TrainerConfig {
   int64_t eval_every = 0;
   int64_t eval_episodes = 0;
   int64_t log_every = 0;
+  int64_t checkpoint_every = 0;  // 0: only when a stop (a signal) ends the run early
   ScheduleConfig schedule;
 };
 

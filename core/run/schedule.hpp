@@ -4,6 +4,7 @@
 // reports switch_ready.
 #pragma once
 
+#include "nn/bytes.hpp"
 #include "run/run_config.hpp"
 
 #include <cstdint>
@@ -35,6 +36,16 @@ class InteractionSchedule {
   void switch_now(int64_t t) { switched_at_ = t; }
   int64_t switched_at() const { return switched_at_; }  // -1 before the switch
   double interaction_rate() const { return switched_at_ < 0 ? 1.0 : config_.f_less; }
+
+  // Checkpoints: the switch and the credit counter are all that changes.
+  void save(nn::ByteWriter& w) const {
+    w.put(switched_at_);
+    w.put(credit_);
+  }
+  void load(nn::ByteReader& r) {
+    switched_at_ = r.get<int64_t>();
+    credit_ = r.get<double>();
+  }
 
  private:
   ScheduleConfig config_;

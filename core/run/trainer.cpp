@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace siglab::run {
@@ -97,6 +98,7 @@ struct Trainer::State {
   MetricAccumulator& metrics;
   const std::atomic<bool>* stop;
   std::function<void(const Progress&)> on_progress;
+  const CheckpointPlan* plan;  // NULL: no checkpoints
 
   const sdk::EnvSpec& spec;
   const siglab_algorithm_info info;
@@ -121,6 +123,10 @@ struct Trainer::State {
 
   int64_t env_steps = 0;
   int64_t eval_round = 0;
+  int64_t last_eval = -1;   // timestep of the last complete evaluation round
+  int64_t last_logged = 0;  // timestep of the last complete log period
+  int64_t checkpointed_at = -1;
+  std::optional<Checkpoint> resume_from;  // set by restore()
   std::optional<double> eval_return, eval_success;
   siglab_advice advice{};
   double period_env_s = 0, period_generator_train_s = 0, period_imagine_s = 0, period_update_s = 0,
@@ -128,8 +134,9 @@ struct Trainer::State {
   Clock::time_point start = Clock::now();
 
   State(const RunConfig& c, RunParts p, db::RunWriter& w, MetricAccumulator& m, const std::atomic<bool>* st,
-        std::function<void(const Progress&)> prog)
+        std::function<void(const Progress&)> prog, const CheckpointPlan* checkpoints)
       : config(c), tc(c.trainer), parts(p), writer(w), metrics(m), stop(st), on_progress(std::move(prog)),
+        plan(checkpoints),
         spec(p.env.spec()), info(p.algorithm.info()), rng(RunSeeds::derive(c.seed).trainer),
         eval_seed_base(RunSeeds::derive(c.seed).eval_env),
         real(spec.obs_dim, spec.act_dim, size_t(c.trainer.replay_capacity)),
@@ -277,10 +284,25 @@ struct Trainer::State {
     writer.flush(env_steps);
   }
 
-  void evaluate(int64_t t) {
-    if (tc.eval_episodes == 0) return;
+  // One evaluation round. A stop inside it ends it within a step: false, nothing of the round
+  // written and the eval env put back, so the round can be played again from a checkpoint.
+  bool evaluate(int64_t t) {
+    if (tc.eval_episodes == 0) return true;
     const auto t0 = Clock::now();
     std::vector<float> o(spec.obs_dim), no(spec.obs_dim), a(spec.act_dim), ea(spec.act_dim);
+    // What a round may change (an algorithm may draw even when acting deterministically), kept so
+    // that a round cut short can be played again exactly from a checkpoint.
+    std::vector<uint8_t> eval_env_before, algorithm_before;
+    if (plan) {
+      eval_env_before = parts.eval_env.save_state();
+      algorithm_before = parts.algorithm.save_state();
+    }
+    struct Played {
+      double ret;
+      int64_t length;
+      bool success;
+    };
+    std::vector<Played> round;
     double sum_return = 0.0, sum_success = 0.0;
     for (int64_t e = 0; e < tc.eval_episodes; ++e) {
       // Round r, episode e: the same start states for every run with this seed, whatever it learned.
@@ -289,6 +311,14 @@ struct Trainer::State {
       int64_t length = 0;
       bool success = false;
       for (uint32_t step = 0; step < spec.horizon; ++step) {
+        if (stopped()) {
+          if (plan) {
+            parts.eval_env.load_state(eval_env_before);
+            parts.algorithm.load_state(algorithm_before);
+          }
+          period_eval_s += seconds_since(t0);
+          return false;
+        }
         parts.algorithm.act(o.data(), 1, true, a.data());
         to_env_units(spec, a.data(), ea.data());
         const siglab_step_result res = parts.eval_env.step(ea.data(), no.data());
@@ -298,15 +328,18 @@ struct Trainer::State {
         if (res.terminated || res.truncated) break;
         o = no;
       }
-      writer.episode(t, env_steps, db::EpisodeKind::Eval, ret, length, success);
+      round.push_back({ret, length, success});
       sum_return += ret;
       sum_success += success;
     }
+    for (const Played& p : round) writer.episode(t, env_steps, db::EpisodeKind::Eval, p.ret, p.length, p.success);
     ++eval_round;
+    last_eval = t;
     eval_return = sum_return / double(tc.eval_episodes);
     eval_success = sum_success / double(tc.eval_episodes);
     period_eval_s += seconds_since(t0);
     writer.flush(env_steps);
+    return true;
   }
 
   void log_period(int64_t t) {
@@ -325,6 +358,137 @@ struct Trainer::State {
     writer.flush(env_steps);
   }
 
+  // --- checkpoints ---------------------------------------------------------------------------
+
+  static void put_bytes(nn::ByteWriter& w, const std::vector<uint8_t>& b) { w.put_array(std::span<const uint8_t>(b)); }
+  static std::vector<uint8_t> get_bytes(nn::ByteReader& r) {
+    std::vector<uint8_t> b(r.get<uint64_t>());
+    for (auto& x : b) x = r.get<uint8_t>();
+    return b;
+  }
+  static void put_optional(nn::ByteWriter& w, const std::optional<double>& v) {
+    w.put<uint8_t>(v.has_value());
+    w.put(v.value_or(0.0));
+  }
+  static std::optional<double> get_optional(nn::ByteReader& r) {
+    const bool has = r.get<uint8_t>() != 0;
+    const double v = r.get<double>();
+    return has ? std::optional<double>(v) : std::nullopt;
+  }
+
+  // Everything that carries over from one timestep to the next; the plugins' own states last.
+  std::vector<uint8_t> save_body() const {
+    nn::ByteWriter w;
+    w.put(env_steps);
+    w.put(eval_round);
+    w.put(last_eval);
+    w.put(last_logged);
+    put_optional(w, eval_return);
+    put_optional(w, eval_success);
+    w.put(advice.horizon);
+    w.put(advice.sample_ratio);
+    w.put(advice.switch_ready);
+    w.put(advice.model_loss);
+    w.put(advice.loss_mean);
+    w.put(advice.loss_std);
+    w.put(rng);
+    real.save(w);
+    imagined.save(w);
+    schedule.save(w);
+    metrics.save(w);
+    w.put(sink_ctx.appended);
+    w.put_array(std::span<const float>(obs));
+    w.put(episode_return);
+    w.put(episode_length);
+    for (double s : {period_env_s, period_generator_train_s, period_imagine_s, period_update_s, period_eval_s}) w.put(s);
+    put_bytes(w, parts.env.save_state());
+    put_bytes(w, parts.eval_env.save_state());
+    put_bytes(w, parts.algorithm.save_state());
+    w.put<uint8_t>(parts.generator != nullptr);
+    if (parts.generator) put_bytes(w, parts.generator->save_state());
+    return w.take();
+  }
+
+  void load_body(const std::vector<uint8_t>& body) {
+    nn::ByteReader r(body);
+    env_steps = r.get<int64_t>();
+    eval_round = r.get<int64_t>();
+    last_eval = r.get<int64_t>();
+    last_logged = r.get<int64_t>();
+    eval_return = get_optional(r);
+    eval_success = get_optional(r);
+    advice.horizon = r.get<uint32_t>();
+    advice.sample_ratio = r.get<float>();
+    advice.switch_ready = r.get<uint32_t>();
+    advice.model_loss = r.get<double>();
+    advice.loss_mean = r.get<double>();
+    advice.loss_std = r.get<double>();
+    rng = r.get<sdk::Rng>();
+    real.load(r);
+    imagined.load(r);
+    schedule.load(r);
+    metrics.load(r);
+    sink_ctx.appended = r.get<int64_t>();
+    r.get_array(std::span<float>(obs));
+    episode_return = r.get<double>();
+    episode_length = r.get<int64_t>();
+    for (double* s : {&period_env_s, &period_generator_train_s, &period_imagine_s, &period_update_s, &period_eval_s})
+      *s = r.get<double>();
+    parts.env.load_state(get_bytes(r));
+    parts.eval_env.load_state(get_bytes(r));
+    parts.algorithm.load_state(get_bytes(r));
+    const bool has_generator = r.get<uint8_t>() != 0;
+    if (has_generator != (parts.generator != nullptr))
+      throw std::runtime_error(has_generator ? "it has a generator's state, this run has no generator"
+                                             : "it has no generator's state, this run has a generator");
+    if (parts.generator) parts.generator->load_state(get_bytes(r));
+    if (!r.done()) throw std::runtime_error("bytes left over after the last state");
+  }
+
+  void restore(const Checkpoint& c, const std::string& path) {
+    try {
+      load_body(c.body);
+    } catch (const std::exception& e) {
+      throw CheckpointError(path + ": cannot load the checkpoint into this run: " + e.what());
+    }
+    resume_from = c;
+    resume_from->body.clear();
+  }
+
+  // Flushes the rows up to here, notes where they stand, and writes the file. A periodic one that
+  // cannot be written is a warning (the run goes on; the previous checkpoint stays); the one a
+  // stop asks for reports its failure the same way, since the run ends either way.
+  void checkpoint(int64_t t, ResumePhase phase) {
+    if (!plan) return;
+    try {
+      Checkpoint c;
+      c.identity = plan->identity;
+      c.timestep = t;
+      c.env_steps = env_steps;
+      c.phase = phase;
+      c.marks = writer.flush_marks(env_steps);
+      c.marks.scalars_through = last_logged;
+      c.body = save_body();
+      write_checkpoint(plan->path, c);
+      checkpointed_at = t;
+    } catch (const CheckpointError& e) {
+      std::fprintf(stderr, "siglab: checkpoint at timestep %lld not written: %s\n", (long long)t, e.what());
+    }
+  }
+
+  // One timestep before its evaluation: interaction, the generator, the switch, the update.
+  void train_step(int64_t t, int64_t min_real) {
+    if (schedule.interacts()) interact(t);
+    run_generator(t);
+    maybe_switch(t);
+    if (info.batch_size > 0 && int64_t(real.size()) >= min_real) {
+      const auto t0 = Clock::now();
+      update(t, parts.generator != nullptr);
+      period_update_s += seconds_since(t0);
+    }
+    write_plugin_events(t);
+  }
+
   void progress(int64_t t) {
     if (!on_progress) return;
     Progress p;
@@ -338,36 +502,47 @@ struct Trainer::State {
   }
 
   Summary run() {
-    collect_demos();
-    pretrain();
-    write_plugin_events(0);
-    new_episode();
+    int64_t t = 1;
+    bool eval_pending = false;  // resumed inside timestep t: only its evaluation round is left
+    bool final_pending = false;  // resumed after the last timestep, before the final evaluation
+    if (resume_from) {
+      t = resume_from->timestep + (resume_from->phase == ResumePhase::AfterTimestep ? 1 : 0);
+      eval_pending = resume_from->phase == ResumePhase::BeforeEval;
+      final_pending = resume_from->phase == ResumePhase::FinalEval;
+    } else {
+      collect_demos();
+      pretrain();
+      write_plugin_events(0);
+      new_episode();
+    }
+    // A stop during the demonstrations or the pretraining leaves nothing worth continuing.
+    const bool resumable = resume_from || !stopped();
     const int64_t min_real = std::max<int64_t>({int64_t(info.batch_size), tc.learning_starts, 1});
-    int64_t t = 0;
     bool interrupted = false;
-    int64_t last_eval = -1;
+    ResumePhase phase = ResumePhase::AfterTimestep;
     try {
-    for (t = 1; t <= tc.total_timesteps; ++t) {
-      if (stopped()) {
+    for (; t <= tc.total_timesteps && !final_pending; ++t) {
+      if (!eval_pending) {
+        if (stopped()) {
+          interrupted = true;
+          --t;
+          break;
+        }
+        train_step(t, min_real);
+      }
+      eval_pending = false;
+      if (tc.eval_every > 0 && t % tc.eval_every == 0 && !evaluate(t)) {
         interrupted = true;
-        --t;
+        phase = ResumePhase::BeforeEval;
         break;
       }
-      if (schedule.interacts()) interact(t);
-      run_generator(t);
-      maybe_switch(t);
-      if (info.batch_size > 0 && int64_t(real.size()) >= min_real) {
-        const auto t0 = Clock::now();
-        update(t, parts.generator != nullptr);
-        period_update_s += seconds_since(t0);
+      if (t % tc.log_every == 0) {
+        log_period(t);
+        last_logged = t;
       }
-      write_plugin_events(t);
-      if (tc.eval_every > 0 && t % tc.eval_every == 0) {
-        evaluate(t);
-        last_eval = t;
-      }
-      if (t % tc.log_every == 0) log_period(t);
       if ((t & 63) == 0 || t == tc.total_timesteps) progress(t);
+      if (tc.checkpoint_every > 0 && t % tc.checkpoint_every == 0 && t < tc.total_timesteps)
+        checkpoint(t, ResumePhase::AfterTimestep);
     }
     } catch (...) {
       // Keep what the failing period reported (the losses before a divergence matter most).
@@ -378,7 +553,13 @@ struct Trainer::State {
       throw;
     }
     t = std::min(t, tc.total_timesteps);
-    if (!interrupted && last_eval != t) evaluate(t);
+    if (!interrupted && last_eval != t && !evaluate(t)) {
+      interrupted = true;
+      phase = ResumePhase::FinalEval;
+    }
+    // Taken before the partial period below is logged: a resume removes that partial period and
+    // continues it from the checkpoint's sums.
+    if (interrupted && resumable) checkpoint(t, phase);
     if (t % tc.log_every != 0) log_period(t);
     progress(t);
     Summary s;
@@ -388,15 +569,19 @@ struct Trainer::State {
     s.eval_return = eval_return;
     s.eval_success = eval_success;
     s.interrupted = interrupted;
+    s.checkpointed_at = checkpointed_at;
     return s;
   }
 };
 
 Trainer::Trainer(const RunConfig& config, RunParts parts, db::RunWriter& writer, MetricAccumulator& metrics,
-                 const std::atomic<bool>* stop, std::function<void(const Progress&)> on_progress)
-    : s_(std::make_unique<State>(config, parts, writer, metrics, stop, std::move(on_progress))) {}
+                 const std::atomic<bool>* stop, std::function<void(const Progress&)> on_progress,
+                 const CheckpointPlan* checkpoints)
+    : s_(std::make_unique<State>(config, parts, writer, metrics, stop, std::move(on_progress), checkpoints)) {}
 
 Trainer::~Trainer() = default;
+
+void Trainer::restore(const Checkpoint& checkpoint, const std::string& path) { s_->restore(checkpoint, path); }
 
 Summary Trainer::run() { return s_->run(); }
 

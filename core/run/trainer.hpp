@@ -3,6 +3,7 @@
 #pragma once
 
 #include "db/experiment_db.hpp"
+#include "run/checkpoint.hpp"
 #include "plugin/instances.hpp"
 #include "run/metrics.hpp"
 #include "run/run_config.hpp"
@@ -32,6 +33,13 @@ struct Summary {
   int64_t switched_at = -1;  // -1: never switched
   std::optional<double> eval_return, eval_success;
   bool interrupted = false;
+  int64_t checkpointed_at = -1;  // timestep of the last checkpoint this process wrote; -1: none
+};
+
+// Where and as what the trainer writes its checkpoints (trainer.checkpoint_every, and on a stop).
+struct CheckpointPlan {
+  std::string path;
+  CheckpointIdentity identity;
 };
 
 // Seeds of a run's parts, all derived from the run seed so that one number reproduces a run.
@@ -43,10 +51,15 @@ struct RunSeeds {
 class Trainer {
  public:
   // metrics: the accumulator the plugins' host services report into (shared with them).
-  // stop: set by a signal handler; the loop ends at the next timestep as interrupted.
+  // stop: set by a signal handler; the loop ends at the next timestep (or evaluation step) as
+  // interrupted, after a checkpoint when `checkpoints` is given.
   Trainer(const RunConfig& config, RunParts parts, db::RunWriter& writer, MetricAccumulator& metrics,
-          const std::atomic<bool>* stop, std::function<void(const Progress&)> on_progress);
+          const std::atomic<bool>* stop, std::function<void(const Progress&)> on_progress,
+          const CheckpointPlan* checkpoints = nullptr);
   ~Trainer();
+  // Loads a checkpoint (already checked against this run's identity) into the trainer and the
+  // plugins; run() then continues where it was taken. CheckpointError naming the file.
+  void restore(const Checkpoint& checkpoint, const std::string& path);
   Summary run();
 
  private:

@@ -54,6 +54,10 @@ std::string slurm_script(const std::vector<Cell>& cells, const std::vector<size_
   s += "#SBATCH --cpus-per-task=" + std::to_string(o.cpus) + "\n";
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   if (!o.time.empty()) s += "#SBATCH --time=" + o.time + "\n";
+  // Preempted or requeued, a task runs again and resumes its cell from the checkpoint it left.
+  s += "#SBATCH --requeue\n";
+  // B: the batch shell gets the early warning and passes it on to siglab (the trap below).
+  if (o.signal_grace > 0) s += "#SBATCH --signal=B:TERM@" + std::to_string(o.signal_grace) + "\n";
   s += "set -u\n";
   s += "siglab=" + sh_quote(o.siglab) + "\n";
   s += "out=" + sh_quote(o.out_dir) + "\n";
@@ -65,17 +69,26 @@ std::string slurm_script(const std::vector<Cell>& cells, const std::vector<size_
   s += "# The run writes to node-local scratch: SQLite's WAL must not live on a network filesystem.\n";
   s += "scratch=\"$(mktemp -d \"${TMPDIR:-/tmp}/siglab-cell.XXXXXX\")\"\n";
   s += "trap 'rm -rf \"$scratch\"' EXIT\n";
-  // At the time limit Slurm sends SIGTERM to the whole step. With a handler (not the default)
-  // bash waits for siglab, which records the run as interrupted, and then still moves the file.
-  s += "trap 'echo \"siglab array task: SIGTERM (time limit or scancel)\" >&2' TERM\n";
   s += "db=\"$scratch/$key.db\"\n";
+  s += "res=\"$out/results/$key.db\"\n";
+  s += "# A task run again (requeued, or the script resubmitted) continues what its cell left: the\n";
+  s += "# file and its checkpoint come back to scratch, and siglab resumes the unfinished run.\n";
+  s += "if [ -f \"$res\" ]; then cp \"$res\" \"$db\"; fi\n";
+  s += "if [ -d \"$res-checkpoints\" ]; then cp -r \"$res-checkpoints\" \"$db-checkpoints\"; fi\n";
+  // siglab runs in the background so the trap can pass SIGTERM on (B: sends it to this shell
+  // only); bash then waits again for siglab, which checkpoints and records the run interrupted.
+  s += "pid=''\nstopping=''\n";
+  s += "trap 'echo \"siglab array task: SIGTERM (time limit, preemption, requeue or scancel)\" >&2; stopping=1; "
+       "[ -n \"$pid\" ] && kill -TERM \"$pid\"' TERM\n";
   std::string args;
   for (const auto& a : o.run_args) {
     args += ' ';
     args += sh_quote(a);
   }
-  s += "\"$siglab\" run --manifest \"$out/manifest.jsonl\" --index \"$i\" --db \"$db\" --quiet" + args + "\n";
-  s += "rc=$?\n";
+  s += "\"$siglab\" run --manifest \"$out/manifest.jsonl\" --index \"$i\" --db \"$db\" --quiet" + args + " &\n";
+  s += "pid=$!\n";
+  s += "wait \"$pid\"\nrc=$?\n";
+  s += "if [ -n \"$stopping\" ]; then wait \"$pid\"; rc=$?; fi\n";
   s += "# Finished or not, the file is the cell's record: it goes to the shared directory.\n";
   s += "if [ -f \"$db\" ]; then\n";
   s += "  # A crash can leave committed rows in a -wal beside the file; merging into a fresh file\n";
@@ -85,7 +98,16 @@ std::string slurm_script(const std::vector<Cell>& cells, const std::vector<size_
   s += "  fi\n";
   s += "  # A temporary name on the shared filesystem, then a rename: readers never see half a file.\n";
   s += "  part=\"$out/results/.$key.db.part.${SLURM_JOB_ID:-$$}\"\n";
-  s += "  cp \"$db\" \"$part\" && mv -f \"$part\" \"$out/results/$key.db\"\n";
+  s += "  cp \"$db\" \"$part\" && mv -f \"$part\" \"$res\"\n";
+  s += "fi\n";
+  s += "# Then the checkpoint (after the file: a checkpoint never runs ahead of its rows). A finished\n";
+  s += "# run removed its own, so none is left in results/ either.\n";
+  s += "part=\"$out/results/.$key.ckpt.part.${SLURM_JOB_ID:-$$}\"\n";
+  s += "rm -rf \"$part\"\n";
+  s += "if [ -d \"$db-checkpoints\" ]; then\n";
+  s += "  cp -r \"$db-checkpoints\" \"$part\" && rm -rf \"$res-checkpoints\" && mv \"$part\" \"$res-checkpoints\"\n";
+  s += "else\n";
+  s += "  rm -rf \"$res-checkpoints\"\n";
   s += "fi\n";
   s += "exit $rc\n";
   return s;

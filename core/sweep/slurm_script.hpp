@@ -1,7 +1,9 @@
 // The Slurm launcher: a job-array script whose task I runs manifest cell I into its own database
 // file on node-local scratch ($TMPDIR, else /tmp) and moves the file into the shared results
 // directory when the run ends, finished, failed or interrupted at the time limit. The database is
-// never written over NFS.
+// never written over NFS. Tasks are requeueable (--requeue) and get SIGTERM `signal_grace` seconds
+// before their time limit: the run checkpoints, its file and checkpoint move to results/, and a
+// requeued (or resubmitted) task copies both back and resumes the run instead of starting over.
 #pragma once
 
 #include "sweep/sweep_file.hpp"
@@ -18,6 +20,7 @@ struct SlurmOptions {
   std::string partition, time;        // "" -> the cluster's defaults
   int cpus = 1;                       // --cpus-per-task
   int max_parallel = 0;               // > 0: --array=...%N
+  int signal_grace = 300;             // seconds before the time limit of --signal=B:TERM@N; 0: none
   std::vector<std::string> run_args;  // appended to every `siglab run` (e.g. --plugin-dir D)
 };
 

@@ -4,7 +4,7 @@ add_custom_target(siglab_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildInfo.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
-add_executable(siglab main.cpp cli_common.cpp cmd_plugins.cpp cmd_run.cpp cmd_query.cpp cmd_demo.cpp cmd_render.cpp
+add_executable(siglab main.cpp cli_common.cpp cmd_plugins.cpp cmd_run.cpp run_signals.cpp cmd_query.cpp cmd_demo.cpp cmd_render.cpp
                scene_svg.cpp cmd_merge.cpp cmd_sweep.cpp cmd_sweep_run.cpp cmd_sweep_slurm.cpp cmd_report.cpp progress.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(siglab siglab_build_info)

@@ -1,33 +1,29 @@
-// siglab run: one experiment (env + algorithm + optional generator) into the database.
+// siglab run: one experiment (env + algorithm + optional generator) into the database, or the
+// continuation of a stopped one from its checkpoint (--resume, or a sweep cell run again).
 //
 // Everything that can be wrong with the user's input (the file, a key, a plugin name, a value a
-// plugin refuses) is found before the database is opened, so a bad config writes nothing.
+// plugin refuses, a checkpoint that does not fit) is found before the database is written, so a
+// bad config writes nothing and a bad checkpoint leaves the run as it was.
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "run_signals.hpp"
 
 #include "db/experiment_db.hpp"
+#include "plugin/sha256.hpp"
+#include "run/checkpoint.hpp"
 #include "run/session.hpp"
 #include "run/trainer.hpp"
 #include "sweep/manifest.hpp"
 
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 namespace siglab::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-
-extern "C" void on_signal(int sig) {
-  g_signal.store(sig);
-  g_stop.store(true);
-}
 
 std::string hostname() {
   char name[256] = {0};
@@ -40,16 +36,42 @@ struct Options {
   size_t index = 0;
   std::vector<std::string> sets, plugin_dirs;
   int64_t seed = -1;
+  int64_t resume = 0;  // > 0: continue this run of --db from its checkpoint
   bool quiet = false;
 };
+
+// The run to continue, if any: --resume's, or a sweep cell's newest unfinished attempt when it
+// left a checkpoint (without one the cell starts a new attempt, as before checkpoints existed).
+int64_t run_to_resume(const Options& o, const std::string& run_key) {
+  if (o.resume > 0) return o.resume;
+  if (run_key.empty() || !std::filesystem::exists(o.db)) return 0;
+  const auto database = db::Database::open(o.db);
+  const int64_t id = db::latest_unfinished_run(database, run_key);
+  return id > 0 && std::filesystem::exists(run::checkpoint_path(o.db, id)) ? id : 0;
+}
+
+// The removed checkpoint of a finished run is of no more use; its directory goes once empty.
+void remove_checkpoint(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  std::filesystem::remove(std::filesystem::path(path).parent_path(), ec);  // fails (kept) if not empty
+}
 
 int run_experiment(const Options& o, const std::string& command_line) {
   // 1. The config and the plugins: any error here is the user's, and nothing is written.
   std::unique_ptr<run::Session> session;
   std::string run_key;
+  int64_t resume_id = 0;
   try {
     nlohmann::json raw;
-    if (!o.manifest.empty()) {
+    if (o.resume > 0) {
+      // The run's own stored config: the continuation is the same run, so nothing is overridden.
+      const auto stored = db::stored_run(db::Database::open(o.db, db::OpenMode::ReadOnly), o.resume);
+      if (stored.status == "finished")
+        throw run::ConfigError(o.db + ": run " + std::to_string(o.resume) + " has finished; there is nothing to resume");
+      raw = nlohmann::json::parse(stored.config_json);
+      run_key = stored.run_key;
+    } else if (!o.manifest.empty()) {
       const auto cell = sweep::read_manifest_cell(o.manifest, o.index);
       raw = cell.config;
       run_key = cell.key;
@@ -64,64 +86,100 @@ int run_experiment(const Options& o, const std::string& command_line) {
     auto config = run::resolve_run_config(raw);
     const auto registry = load_registry(o.plugin_dirs);
     session = std::make_unique<run::Session>(std::move(config), registry);
+    resume_id = run_to_resume(o, run_key);
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
     return kExitUsage;
   }
   const auto& config = session->config();
+  const std::string host_build = plugin::sha256_file("/proc/self/exe");
 
-  // 2. The database and the run row.
+  // 2. The database and the run row: a new one, or the stopped one with its checkpoint loaded.
   std::unique_ptr<db::Database> database;
   std::unique_ptr<db::RunWriter> writer;
+  std::optional<run::Checkpoint> checkpoint;
+  run::CheckpointPlan plan;
   try {
     database = std::make_unique<db::Database>(db::Database::open(o.db));
-    db::RunInfo info;
-    info.experiment = config.experiment;
-    info.algorithm = config.algorithm.name;
-    info.env = config.env.name;
-    info.generator = config.generator ? config.generator->name : "none";
-    info.seed = config.seed;
-    info.config_json = config.resolved.dump();
-    info.plugins_json = session->plugins_json();
-    info.switch_mode = config.trainer.schedule.mode;
-    info.host = hostname();
-    info.git_revision = kGitRevision;
-    info.host_version = kVersion;
-    info.command_line = command_line;
-    info.total_timesteps = config.trainer.total_timesteps;
-    info.run_key = run_key;
-    writer = std::make_unique<db::RunWriter>(*database, info);
+    if (resume_id > 0) {
+      plan.path = run::checkpoint_path(o.db, resume_id);
+      plan.identity = run::checkpoint_identity(resume_id, host_build, config, session->plugins_json());
+      checkpoint = run::read_checkpoint(plan.path);
+      run::check_identity(plan.path, checkpoint->identity, plan.identity);
+      writer = std::make_unique<db::RunWriter>(*database, resume_id);
+    } else {
+      db::RunInfo info;
+      info.experiment = config.experiment;
+      info.algorithm = config.algorithm.name;
+      info.env = config.env.name;
+      info.generator = config.generator ? config.generator->name : "none";
+      info.seed = config.seed;
+      info.config_json = config.resolved.dump();
+      info.plugins_json = session->plugins_json();
+      info.switch_mode = config.trainer.schedule.mode;
+      info.host = hostname();
+      info.git_revision = kGitRevision;
+      info.host_version = kVersion;
+      info.command_line = command_line;
+      info.total_timesteps = config.trainer.total_timesteps;
+      info.run_key = run_key;
+      writer = std::make_unique<db::RunWriter>(*database, info);
+      plan.path = run::checkpoint_path(o.db, writer->run_id());
+      plan.identity = run::checkpoint_identity(writer->run_id(), host_build, config, session->plugins_json());
+    }
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
     return kExitUsage;
   }
 
-  // 3. The loop. SIGINT/SIGTERM end it at the next timestep and mark the run interrupted.
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // 3. The loop. A stop signal ends it at the next timestep, checkpoints and marks it interrupted.
+  const std::atomic<bool>* stop = install_stop_signals();
   if (!o.quiet)
     std::cerr << "siglab: run " << writer->run_id() << ": " << config.algorithm.name << " on " << config.env.name
               << (config.generator ? " with " + config.generator->name : std::string()) << ", seed " << config.seed
               << ", " << config.trainer.total_timesteps << " timesteps -> " << o.db << "\n";
   ProgressPrinter printer;
-  int64_t env_steps = 0;
+  int64_t env_steps = checkpoint ? checkpoint->env_steps : 0;
+  std::unique_ptr<run::Trainer> trainer;
   try {
-    run::Trainer trainer(config, session->parts(), *writer, session->metrics(), &g_stop,
-                         [&](const run::Progress& p) {
-                           env_steps = p.env_steps;
-                           if (!o.quiet) printer.update(p);
-                         });
-    const run::Summary s = trainer.run();
+    trainer = std::make_unique<run::Trainer>(config, session->parts(), *writer, session->metrics(), stop,
+                                             [&](const run::Progress& p) {
+                                               env_steps = p.env_steps;
+                                               if (!o.quiet) printer.update(p);
+                                             },
+                                             &plan);
+    if (checkpoint) {
+      trainer->restore(*checkpoint, plan.path);
+      const nlohmann::json payload = {{"checkpoint", plan.path}, {"phase", int(checkpoint->phase)}};
+      db::resume_run(*database, resume_id, checkpoint->marks, checkpoint->timestep, checkpoint->env_steps,
+                     payload.dump());
+      if (!o.quiet)
+        std::cerr << "siglab: resuming run " << resume_id << " at timestep " << checkpoint->timestep << " from "
+                  << plan.path << "\n";
+    }
+  } catch (const std::exception& e) {
+    // Nothing of the run has changed yet: it stays as it was, for another try.
+    std::cerr << "siglab run: " << e.what() << "\n";
+    writer->detach();
+    return kExitUsage;
+  }
+  try {
+    const run::Summary s = trainer->run();
     printer.finish();
     if (s.interrupted) {
-      const std::string why = g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT";
+      std::string why = stop_signal_name();
+      if (why.empty()) why = "a stop request";
       writer->finish(db::RunStatus::Interrupted, "interrupted by " + why + " at timestep " + std::to_string(s.timesteps),
                      s.env_steps);
-      std::cerr << "siglab: run " << writer->run_id() << " interrupted at timestep " << s.timesteps
-                << "; everything up to it is in " << o.db << "\n";
+      std::cerr << "siglab: run " << writer->run_id() << " interrupted by " << why << " at timestep " << s.timesteps
+                << "; everything up to it is in " << o.db;
+      if (s.checkpointed_at >= 0)
+        std::cerr << "; continue it with: siglab run --resume " << writer->run_id() << " --db " << o.db;
+      std::cerr << "\n";
       return kExitInterrupted;
     }
     writer->finish(db::RunStatus::Finished, "", s.env_steps);
+    remove_checkpoint(plan.path);
     if (!o.quiet) {
       std::printf("run %lld finished: %lld timesteps, %lld env steps", (long long)writer->run_id(),
                   (long long)s.timesteps, (long long)s.env_steps);
@@ -152,6 +210,8 @@ Command add_run_command(CLI::App& app, const std::string& command_line) {
   auto* manifest = cmd->add_option("--manifest", o->manifest, "Sweep manifest (siglab sweep expand); run cell --index")
                        ->excludes(config)->excludes(set)->excludes(seed);
   cmd->add_option("--index", o->index, "The manifest cell to run (0-based line number)")->needs(manifest);
+  cmd->add_option("--resume", o->resume, "Continue this run (run_id in --db) from its checkpoint")
+      ->excludes(config)->excludes(set)->excludes(seed)->excludes(manifest)->check(CLI::PositiveNumber);
   cmd->add_option("--db", o->db, "Database file (created if missing)")->capture_default_str();
   cmd->add_option("--plugin-dir", o->plugin_dirs, "Also load plugins from this directory or file (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No progress line or summary");

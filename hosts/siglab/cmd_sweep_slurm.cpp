@@ -72,6 +72,9 @@ Command add_sweep_slurm(CLI::App& sweep) {
   cmd->add_option("--cpus", o->slurm.cpus, "CPUs per task")->capture_default_str();
   cmd->add_option("--max-parallel", o->slurm.max_parallel, "At most this many tasks at once (--array=...%N)");
   cmd->add_option("--job-name", o->slurm.job_name, "Slurm job name")->capture_default_str();
+  cmd->add_option("--signal-grace", o->slurm.signal_grace,
+                  "SIGTERM this many seconds before the time limit, so the run checkpoints (0: none)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--plugin-dir", o->plugin_dirs, "Also load plugins from this directory or file (repeatable)");
   return {cmd, [o] { return write_slurm(*o); }};
 }

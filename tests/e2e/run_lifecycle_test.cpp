@@ -24,21 +24,6 @@ const char* kLongRun = R"({
   "trainer": {"total_timesteps": 100000000, "eval_every": 20000, "eval_episodes": 1, "log_every": 500}
 })";
 
-pid_t start_host(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(kHost.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 // Waits until the run has committed at least `rows` scalar rows (or gives up after 60 s).
 void wait_for_rows(const std::string& db, int rows) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -53,19 +38,13 @@ void wait_for_rows(const std::string& db, int rows) {
   FAIL("the run wrote no rows within 60 s");
 }
 
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 }  // namespace
 
 TEST_CASE("SIGKILL mid-run: the database opens, passes integrity_check, keeps its rows, run not finished",
           "[e2e][kill]") {
   TempDir dir("sigkill");
   const std::string db = dir.file("k.db");
-  const pid_t pid = start_host({"run", write_config(dir, kLongRun), "--db", db});
+  const pid_t pid = start_siglab({"run", write_config(dir, kLongRun), "--db", db});
   wait_for_rows(db, 40);
   kill(pid, SIGKILL);
   CHECK(wait_exit(pid) == 128 + SIGKILL);
@@ -83,7 +62,7 @@ TEST_CASE("SIGTERM and SIGINT stop the run cleanly, marked interrupted", "[e2e][
   for (int sig : {SIGTERM, SIGINT}) {
     TempDir dir("sigterm");
     const std::string db = dir.file("t.db");
-    const pid_t pid = start_host({"run", write_config(dir, kLongRun), "--db", db});
+    const pid_t pid = start_siglab({"run", write_config(dir, kLongRun), "--db", db});
     wait_for_rows(db, 10);
     kill(pid, sig);
     CHECK(wait_exit(pid) == 130);

@@ -17,6 +17,12 @@ inline Result run_siglab(std::vector<std::string> args) {
   return run(args);
 }
 
+// siglab <args...> started in the background (spawn); wait_exit(pid) collects it.
+inline int start_siglab(std::vector<std::string> args) {
+  args.insert(args.begin(), kHost);
+  return spawn(args);
+}
+
 // A short Pendulum + random config into dir, returning its path.
 inline std::string write_config(const TempDir& dir, const std::string& json, const std::string& name = "run.json") {
   write_file(dir.file(name), json);

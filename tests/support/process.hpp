@@ -15,6 +15,10 @@ struct Result {
 Result run(const std::vector<std::string>& argv);
 // The same through /bin/sh -c (for pipes or redirections).
 Result shell(const std::string& command);
+// Starts argv[0] with arguments in the background, its output to /dev/null; returns its pid.
+int spawn(const std::vector<std::string>& argv);
+// Waits for a spawned process: its exit code, 128+N if killed by signal N.
+int wait_exit(int pid);
 
 // A fresh directory under the build tree's Testing/, removed at destruction.
 class TempDir {

@@ -36,6 +36,21 @@ inline Rows query(const std::string& db_path, const std::string& sql) {
   return rows;
 }
 
+// Runs statements without results (a test changing a file behind the host's back).
+inline void sqlite_exec(const std::string& db_path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK) {
+    sqlite3_close(db);
+    throw std::runtime_error(db_path + ": cannot open");
+  }
+  char* error = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
+  const std::string message = error ? error : "";
+  sqlite3_free(error);
+  sqlite3_close(db);
+  if (rc != SQLITE_OK) throw std::runtime_error(db_path + ": " + message + " in: " + sql);
+}
+
 inline std::string query_one(const std::string& db_path, const std::string& sql) {
   const Rows rows = query(db_path, sql);
   if (rows.empty() || rows[0].empty()) throw std::runtime_error("no row for: " + sql);

@@ -1,0 +1,266 @@
+// Runs that survive interruption: a run killed (SIGKILL at a random moment) or stopped (a signal)
+// and resumed from its checkpoint writes exactly the scalars, episodes and events of the same run
+// left alone; bad checkpoints are refused, naming the file, and leave the run as it was.
+#include <catch2/catch.hpp>
+
+#include "host.hpp"
+#include "sqlite_rows.hpp"
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+
+using namespace siglab::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// SAC + SIG on Navigation with small networks: it switches (loose thresholds), so the resumed part
+// crosses the schedule's credit counter, SIG's model and the imagined buffer.
+const char* kSigRun = R"({
+  "experiment": "resume", "seed": 7,
+  "env": {"name": "navigation"},
+  "algorithm": {"name": "sac", "config": {"hidden": [32, 32], "batch_size": 64, "tau": 0.05}},
+  "generator": {"name": "sig", "config": {"hidden": [32, 32], "batch_size": 64, "eps": 3.0, "tau": 1.0,
+                                           "k_consecutive": 300, "imagine_batch": 4}},
+  "trainer": {"total_timesteps": 2500, "random_steps": 200, "eval_every": 500, "eval_episodes": 2,
+              "log_every": 250, "checkpoint_every": 300, "schedule": {"mode": "adaptive", "f_less": 0.015625}}
+})";
+
+// GQE samples windows of n consecutive steps: the resumed buffer must keep episode boundaries.
+const char* kGqeRun = R"({
+  "experiment": "resume", "seed": 3,
+  "env": {"name": "navigation"},
+  "algorithm": {"name": "gqe", "config": {"hidden": [32, 32], "batch_size": 32, "n": 8, "use_demos": true}},
+  "trainer": {"total_timesteps": 2000, "random_steps": 0, "demo_episodes": 3, "eval_every": 500,
+              "eval_episodes": 2, "log_every": 250, "checkpoint_every": 300}
+})";
+
+// The three tables as text, in write order, without run ids; resume events left out.
+Rows tables(const std::string& db) {
+  Rows all = query(db,
+                   "SELECT 'scalar', timestep, env_steps, key, printf('%.17g', value) FROM scalars ORDER BY key, timestep");
+  for (auto& r : query(db, "SELECT 'episode', timestep, env_steps, kind, printf('%.17g', return) || ' ' || length || ' ' || "
+                           "success FROM episodes ORDER BY episode_id"))
+    all.push_back(r);
+  for (auto& r : query(db, "SELECT 'event', timestep, env_steps, kind, payload FROM events WHERE kind <> 'resume' "
+                           "ORDER BY event_id"))
+    all.push_back(r);
+  return all;
+}
+
+void require_same_tables(const std::string& a, const std::string& b) {
+  const Rows ra = tables(a), rb = tables(b);
+  REQUIRE(ra.size() == rb.size());
+  for (size_t i = 0; i < ra.size(); ++i) {
+    INFO("row " << i);
+    REQUIRE(ra[i] == rb[i]);
+  }
+}
+
+bool wait_for_file(const std::string& path, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(path)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+std::string ckpt_of(const std::string& db, int run_id = 1) {
+  return db + "-checkpoints/run-" + std::to_string(run_id) + ".ckpt";
+}
+
+// The run left alone, into its own file.
+std::string reference_run(const TempDir& dir, const std::string& config) {
+  const std::string db = dir.file("reference.db");
+  const Result r = run_siglab({"run", config, "--db", db, "--quiet"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(fs::exists(ckpt_of(db)));  // a finished run keeps no checkpoint
+  return db;
+}
+
+// Starts the run, kills it with SIGKILL at a random moment after its first checkpoint, resumes it
+// (again and again if it is killed before the next), and checks its tables against the reference.
+void kill_and_resume(const std::string& json, const char* tag) {
+  TempDir dir(tag);
+  const std::string config = write_config(dir, json);
+  const std::string reference = reference_run(dir, config);
+  const std::string db = dir.file("killed.db");
+  std::random_device rd;
+  const unsigned delay_ms = rd() % 400;
+  INFO("SIGKILL " << delay_ms << " ms after the first checkpoint");
+  const int pid = start_siglab({"run", config, "--db", db, "--quiet"});
+  REQUIRE(wait_for_file(ckpt_of(db), 120));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(pid, SIGKILL);
+  const int killed = wait_exit(pid);
+  if (killed == 0) WARN("the run finished before the kill: only a resume of a finished run is refused here");
+  REQUIRE((killed == 128 + SIGKILL || killed == 0));
+  if (killed == 0) {
+    CHECK(run_siglab({"run", "--resume", "1", "--db", db}).exit_code == 2);
+    return;
+  }
+  CHECK(query_one(db, "SELECT status FROM runs") == "running");
+  const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  CHECK(query_one(db, "SELECT status || ' ' || count(*) FROM runs") == "finished 1");
+  CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'resume'") == "1");
+  CHECK(query_one(db, "SELECT (SELECT env_steps FROM runs) = (SELECT max(env_steps) FROM scalars)") == "1");
+  require_same_tables(reference, db);
+}
+
+}  // namespace
+
+TEST_CASE("SAC + SIG on Navigation killed at a random moment and resumed: the same tables as left alone",
+          "[e2e][resume]") {
+  kill_and_resume(kSigRun, "resume_sig");
+}
+
+TEST_CASE("GQE (windows of n steps, demonstrations) killed and resumed: the same tables as left alone",
+          "[e2e][resume]") {
+  kill_and_resume(kGqeRun, "resume_gqe");
+}
+
+TEST_CASE("every stop signal checkpoints, records the run as interrupted with its name, and resumes",
+          "[e2e][resume]") {
+  TempDir dir("resume_signals");
+  const std::string config = write_config(dir, kSigRun);
+  const std::string reference = reference_run(dir, config);
+  for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGUSR1, SIGPIPE}) {
+    const std::string name = sig == SIGTERM ? "SIGTERM" : sig == SIGINT ? "SIGINT" : sig == SIGHUP ? "SIGHUP"
+                           : sig == SIGUSR1 ? "SIGUSR1" : "SIGPIPE";
+    INFO(name);
+    const std::string db = dir.file(name + ".db");
+    const int pid = start_siglab({"run", config, "--db", db, "--quiet"});
+    REQUIRE(wait_for_file(ckpt_of(db), 120));
+    kill(pid, sig);
+    REQUIRE(wait_exit(pid) == 130);
+    CHECK(query_one(db, "SELECT status FROM runs") == "interrupted");
+    CHECK_THAT(query_one(db, "SELECT failure_reason FROM runs"), Catch::StartsWith("interrupted by " + name + " at timestep "));
+    // The stop wrote its own checkpoint, at the timestep where the run stopped.
+    const std::string reason = query_one(db, "SELECT failure_reason FROM runs");
+    const std::string at = reason.substr(reason.rfind(' ') + 1);
+    CHECK(read_file(ckpt_of(db)).find("\"timestep\":" + at + "}") != std::string::npos);
+    const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
+    INFO(r.out);
+    REQUIRE(r.exit_code == 0);
+    require_same_tables(reference, db);
+  }
+}
+
+TEST_CASE("a stop during a long evaluation round ends it at once, and the resumed run plays the round again",
+          "[e2e][resume]") {
+  // Rounds of 50,000 Pendulum episodes (10 million steps, about a second here): long enough to be
+  // stopped inside.
+  const char* json = R"({
+    "experiment": "resume", "seed": 4, "env": {"name": "pendulum"}, "algorithm": {"name": "random"},
+    "trainer": {"total_timesteps": 1500, "eval_every": 1000, "eval_episodes": 50000, "log_every": 250}})";
+  TempDir dir("resume_eval");
+  const std::string config = write_config(dir, json);
+  const std::string reference = reference_run(dir, config);
+  const std::string db = dir.file("stopped.db");
+  const int pid = start_siglab({"run", config, "--db", db, "--quiet"});
+  // The scalars of t = 1000 come after its round: once those of 750 are in, the round is near.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    try {
+      if (query_one(db, "SELECT count(*) FROM scalars WHERE timestep = 750") != "0") break;
+    } catch (const std::exception&) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(pid, SIGINT);
+  REQUIRE(wait_exit(pid) == 130);
+  // Stopped inside the round at 1000: a stop seen only between rounds would have let it finish.
+  CHECK(query_one(db, "SELECT failure_reason FROM runs") == "interrupted by SIGINT at timestep 1000");
+  CHECK(query_one(db, "SELECT count(*) FROM episodes WHERE kind = 'eval'") == "0");
+  const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  require_same_tables(reference, db);
+}
+
+TEST_CASE("a truncated, a corrupt or a foreign checkpoint is refused naming the file, and the run stays as it was",
+          "[e2e][resume]") {
+  TempDir dir("resume_bad");
+  const std::string config = write_config(dir, kSigRun);
+  const std::string db = dir.file("bad.db");
+  const int pid = start_siglab({"run", config, "--db", db, "--quiet"});
+  REQUIRE(wait_for_file(ckpt_of(db), 120));
+  kill(pid, SIGTERM);
+  REQUIRE(wait_exit(pid) == 130);
+  const std::string ckpt = ckpt_of(db);
+  const std::string good = read_file(ckpt);
+  auto row = [&] {
+    return query(db, "SELECT status, failure_reason, env_steps, (SELECT count(*) FROM scalar_points WHERE run_id = 1), "
+                     "(SELECT count(*) FROM events WHERE run_id = 1), (SELECT count(*) FROM episodes WHERE run_id = 1) "
+                     "FROM runs WHERE run_id = 1");
+  };
+  const Rows before = row();
+
+  SECTION("truncated") {
+    write_file(ckpt, good.substr(0, good.size() / 2));
+    const Result r = run_siglab({"run", "--resume", "1", "--db", db});
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.out, Catch::Contains(ckpt + ": truncated checkpoint"));
+  }
+  SECTION("corrupt") {
+    std::string bad = good;
+    bad[bad.size() / 2] = char(bad[bad.size() / 2] ^ 0x5a);
+    write_file(ckpt, bad);
+    const Result r = run_siglab({"run", "--resume", "1", "--db", db});
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.out, Catch::Contains(ckpt + ": corrupt checkpoint"));
+  }
+  SECTION("missing") {
+    fs::remove(ckpt);
+    const Result r = run_siglab({"run", "--resume", "1", "--db", db});
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.out, Catch::Contains(ckpt + ": no checkpoint"));
+  }
+  SECTION("of another config") {
+    // The stored config edited behind the run's back: the checkpoint no longer belongs to it.
+    sqlite_exec(db, "UPDATE runs SET config_json = json_set(config_json, '$.trainer.eval_episodes', 3)");
+    const Result r = run_siglab({"run", "--resume", "1", "--db", db});
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.out, Catch::Contains(ckpt + ": checkpoint of another run, build, plugin or config"));
+    CHECK_THAT(r.out, Catch::Contains("resolved config (sha256): the checkpoint has "));
+    sqlite_exec(db, "UPDATE runs SET config_json = json_set(config_json, '$.trainer.eval_episodes', 2)");
+  }
+  SECTION("of another run") {
+    // Run 2 (another seed) stopped with its own checkpoint, which is then replaced by run 1's.
+    const int second = start_siglab({"run", config, "--db", db, "--quiet", "--seed", "8"});
+    REQUIRE(wait_for_file(ckpt_of(db, 2), 120));
+    kill(second, SIGTERM);
+    REQUIRE(wait_exit(second) == 130);
+    fs::copy_file(ckpt, ckpt_of(db, 2), fs::copy_options::overwrite_existing);
+    const Result r = run_siglab({"run", "--resume", "2", "--db", db});
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.out, Catch::Contains(ckpt_of(db, 2) + ": checkpoint of another run, build, plugin or config (run_id: "
+                                      "the checkpoint has 1, this run 2; resolved config (sha256)"));
+    CHECK(query_one(db, "SELECT status FROM runs WHERE run_id = 2") == "interrupted");
+  }
+  CHECK(row() == before);
+  CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'resume'") == "0");
+  // The good file back: the run resumes as if nothing had happened.
+  write_file(ckpt, good);
+  CHECK(run_siglab({"run", "--resume", "1", "--db", db, "--quiet"}).exit_code == 0);
+}
+
+TEST_CASE("a finished run is not resumed", "[e2e][resume]") {
+  TempDir dir("resume_finished");
+  const std::string db = dir.file("f.db");
+  REQUIRE(run_siglab({"run", write_config(dir, kShortRun), "--db", db, "--quiet"}).exit_code == 0);
+  const Result r = run_siglab({"run", "--resume", "1", "--db", db});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("run 1 has finished; there is nothing to resume"));
+  CHECK(run_siglab({"run", "--resume", "9", "--db", db}).exit_code == 2);
+}
