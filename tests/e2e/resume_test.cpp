@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "host.hpp"
+#include "run_tables.hpp"
 #include "sqlite_rows.hpp"
 
 #include <signal.h>
@@ -39,28 +40,6 @@ const char* kGqeRun = R"({
   "trainer": {"total_timesteps": 2000, "random_steps": 0, "demo_episodes": 3, "eval_every": 500,
               "eval_episodes": 2, "log_every": 250, "checkpoint_every": 300}
 })";
-
-// The three tables as text, in write order, without run ids; resume events left out.
-Rows tables(const std::string& db) {
-  Rows all = query(db,
-                   "SELECT 'scalar', timestep, env_steps, key, printf('%.17g', value) FROM scalars ORDER BY key, timestep");
-  for (auto& r : query(db, "SELECT 'episode', timestep, env_steps, kind, printf('%.17g', return) || ' ' || length || ' ' || "
-                           "success FROM episodes ORDER BY episode_id"))
-    all.push_back(r);
-  for (auto& r : query(db, "SELECT 'event', timestep, env_steps, kind, payload FROM events WHERE kind <> 'resume' "
-                           "ORDER BY event_id"))
-    all.push_back(r);
-  return all;
-}
-
-void require_same_tables(const std::string& a, const std::string& b) {
-  const Rows ra = tables(a), rb = tables(b);
-  REQUIRE(ra.size() == rb.size());
-  for (size_t i = 0; i < ra.size(); ++i) {
-    INFO("row " << i);
-    REQUIRE(ra[i] == rb[i]);
-  }
-}
 
 bool wait_for_file(const std::string& path, double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);

@@ -5,6 +5,9 @@ siglab_add_test(sweep_e2e_test
   LABELS e2e TIMEOUT 600)
 target_link_libraries(sweep_e2e_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(sweep_e2e_test siglab siglab_pendulum siglab_random fixture_failing)
+siglab_add_test(sweep_resume_test SOURCES sweep_resume_test.cpp LABELS e2e TIMEOUT 600)
+target_link_libraries(sweep_resume_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(sweep_resume_test siglab siglab_navigation siglab_sac siglab_sig)
 # One label only: siglab_add_test passes LABELS through catch_discover_tests, which splits a list.
 siglab_add_test(sweep_slurm_test SOURCES sweep_slurm_test.cpp LABELS slurm TIMEOUT 300)
 target_link_libraries(sweep_slurm_test PRIVATE nlohmann_json::nlohmann_json)
