@@ -98,7 +98,7 @@ struct Trainer::State {
   MetricAccumulator& metrics;
   const std::atomic<bool>* stop;
   std::function<void(const Progress&)> on_progress;
-  const CheckpointPlan* plan;  // NULL: no checkpoints
+  const CheckpointPlan* plan;  // NULL: no checkpoints; reset when a plugin cannot save its state
 
   const sdk::EnvSpec& spec;
   const siglab_algorithm_info info;
@@ -294,8 +294,12 @@ struct Trainer::State {
     // that a round cut short can be played again exactly from a checkpoint.
     std::vector<uint8_t> eval_env_before, algorithm_before;
     if (plan) {
-      eval_env_before = parts.eval_env.save_state();
-      algorithm_before = parts.algorithm.save_state();
+      try {
+        eval_env_before = parts.eval_env.save_state();
+        algorithm_before = parts.algorithm.save_state();
+      } catch (const plugin::PluginError& e) {
+        no_checkpoints(e);
+      }
     }
     struct Played {
       double ret;
@@ -455,6 +459,12 @@ struct Trainer::State {
     resume_from->body.clear();
   }
 
+  // A plugin without save_state: the run goes on as before checkpoints existed, said once.
+  void no_checkpoints(const plugin::PluginError& e) {
+    std::fprintf(stderr, "siglab: this run cannot be checkpointed (%s); it runs without\n", e.what());
+    plan = nullptr;
+  }
+
   // Flushes the rows up to here, notes where they stand, and writes the file. A periodic one that
   // cannot be written is a warning (the run goes on; the previous checkpoint stays); the one a
   // stop asks for reports its failure the same way, since the run ends either way.
@@ -471,6 +481,8 @@ struct Trainer::State {
       c.body = save_body();
       write_checkpoint(plan->path, c);
       checkpointed_at = t;
+    } catch (const plugin::PluginError& e) {
+      no_checkpoints(e);
     } catch (const CheckpointError& e) {
       std::fprintf(stderr, "siglab: checkpoint at timestep %lld not written: %s\n", (long long)t, e.what());
     }

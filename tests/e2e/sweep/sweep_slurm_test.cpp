@@ -1,11 +1,13 @@
 // siglab sweep slurm against a real Slurm: a one-node cluster on localhost (munged, slurmctld,
 // slurmd from the Debian packages, run as root with a private slurm.conf and munge socket, no
-// cgroups), a job array submitted, waited for, its result files merged and checked. Skipped,
+// cgroups), a job array submitted, waited for, its result files merged and checked; and a task
+// requeued mid-run (scontrol requeue) that resumes its cell from its checkpoint. Skipped,
 // with the reason, only where the Slurm packages are not installed; .ci/run installs them through
 // scripts/install-deps.sh. The daemons run as root (SlurmUser=root): elsewhere the test fails,
 // saying so, rather than passing without having tested anything.
 #include <catch2/catch.hpp>
 
+#include "run_tables.hpp"
 #include "sqlite_rows.hpp"
 #include "sweep_support.hpp"
 
@@ -55,7 +57,10 @@ class LocalCluster {
     const std::string d = dir.path();
     write_file(dir.file("slurm.conf"),
                "ClusterName=siglabtest\nSlurmctldHost=" + host + "\n"
-               "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" + d + "/munge/munge.socket\n"
+               "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" + d + "/munge/munge.socket,cred_expire=10\n"
+               // A requeued job waits cred_expire seconds, and pending jobs are looked at every
+               // sched_interval: kept short, so a requeue test takes seconds, not minutes.
+               "SchedulerParameters=sched_interval=2\n"
                "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
                "SelectType=select/cons_tres\nSelectTypeParameters=CR_Core\n"
                "SlurmctldPort=" + std::to_string(port) + "\nSlurmdPort=" + std::to_string(port + 1) + "\n"
@@ -180,4 +185,77 @@ TEST_CASE("sweep slurm: a job array on a one-node cluster runs every cell into i
   REQUIRE(again.exit_code == 0);
   CHECK_THAT(again.out, Catch::Contains("(1 of 4 cells)"));
   CHECK_THAT(read_file(out + "/sweep.sbatch"), Catch::Contains("#SBATCH --array=3\n"));
+}
+
+TEST_CASE("sweep slurm: a task requeued mid-run checkpoints, and resumes its cell when it runs again",
+          "[e2e][slurm]") {
+  if (const auto why = why_not_runnable(); !why.empty()) {
+    WARN("Slurm test skipped: " + why);
+    SUCCEED("skipped: " + why);
+    return;
+  }
+  TempDir dir("sweep-requeue");
+  LocalCluster cluster(dir);
+  const bool idle = cluster.wait_idle(60);
+  INFO("slurm logs:\n" << cluster.logs());
+  REQUIRE(idle);
+
+  // One cell of some seconds, checkpointed every 10,000 timesteps.
+  const auto sweep = write_sweep(dir, {{"seed", {4}}}, 150000);
+  {
+    auto j = nlohmann::json::parse(read_file(sweep));
+    j["base"]["trainer"]["checkpoint_every"] = 10000;
+    j["base"]["trainer"]["eval_every"] = 50000;
+    write_file(sweep, j.dump(2));
+  }
+  const std::string out = dir.file("slurm");
+  REQUIRE(run_siglab({"sweep", "slurm", sweep, "--out", out, "--signal-grace", "60"}).exit_code == 0);
+  const std::string script = read_file(out + "/sweep.sbatch");
+  CHECK_THAT(script, Catch::Contains("#SBATCH --requeue\n") && Catch::Contains("#SBATCH --signal=B:TERM@60\n"));
+  const auto keys = manifest_keys(out + "/manifest.jsonl");
+  REQUIRE(keys.size() == 1);
+
+  // The cell's scratch lives under our TMPDIR (sbatch passes the environment on), so the test
+  // sees when its first checkpoint is there.
+  fs::create_directories(dir.file("scratch"));
+  const auto submitted = shell("TMPDIR=" + dir.file("scratch") + " sbatch --parsable " + out + "/sweep.sbatch");
+  INFO("sbatch: " << submitted.out);
+  REQUIRE(submitted.exit_code == 0);
+  const std::string job = submitted.out.substr(0, submitted.out.find_first_of(";\n"));
+  auto checkpoint_on_scratch = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir.file("scratch"), ec))
+      if (fs::exists(e.path() / (keys[0] + ".db-checkpoints") / "run-1.ckpt")) return true;
+    return false;
+  };
+  bool started = false;
+  for (int i = 0; i < 60 * 20 && !started; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    started = checkpoint_on_scratch();
+  }
+  REQUIRE(started);
+  const auto requeue = shell("scontrol requeue " + job);
+  INFO("scontrol requeue: " << requeue.out);
+  REQUIRE(requeue.exit_code == 0);
+
+  // The interrupted attempt's file and checkpoint come back to results/, then the task runs again.
+  bool done = false;
+  for (int i = 0; i < 180 * 5 && !done; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    done = shell("squeue -h -j " + job).out.find_first_not_of(" \n") == std::string::npos;
+  }
+  INFO("squeue: " << shell("squeue").out);
+  INFO("task log: " << shell("cat " + out + "/logs/*.log").out);
+  REQUIRE(done);  // within 180 s
+  const std::string result = out + "/results/" + keys[0] + ".db";
+  REQUIRE(fs::exists(result));
+  CHECK(query(result, "SELECT run_id, status FROM runs") == Rows{{"1", "finished"}});
+  CHECK(query_one(result, "SELECT count(*) FROM events WHERE kind = 'resume'") == "1");
+  CHECK_FALSE(fs::exists(result + "-checkpoints"));  // finished: nothing left to resume from
+
+  // The same cell run here, left alone: the same tables.
+  const std::string reference = dir.file("reference.db");
+  REQUIRE(run_siglab({"run", "--manifest", out + "/manifest.jsonl", "--index", "0", "--db", reference, "--quiet"})
+              .exit_code == 0);
+  require_same_tables(reference, result);
 }
