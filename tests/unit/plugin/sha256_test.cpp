@@ -19,4 +19,10 @@ TEST_CASE("sha256 of the standard test vectors", "[sha256]") {
   CHECK(siglab::plugin::sha256_file(dir.file("million")) ==
         "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
   CHECK_THROWS(siglab::plugin::sha256_file(dir.file("missing")));
+  // In memory, the same digests (one block, two blocks, a million bytes fed as one span).
+  const std::string two = "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq";
+  CHECK(siglab::plugin::sha256_bytes({reinterpret_cast<const uint8_t*>(two.data()), two.size()}) ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  const std::vector<uint8_t> million(1000000, uint8_t('a'));
+  CHECK(siglab::plugin::sha256_bytes(million) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }

@@ -109,3 +109,50 @@ TEST_CASE("a 1M-transition buffer for a 42-dim task costs what its floats cost, 
   CHECK(double(b.bytes_allocated()) >= floats_bytes);
   CHECK(double(b.bytes_allocated()) / floats_bytes < 1.10);
 }
+
+TEST_CASE("a saved buffer loads into one that samples exactly as the original", "[replay][checkpoint]") {
+  // Wrapped ring after protected demos, and an episode still open: every part of the state.
+  ReplayBuffer a(1, 1, 12);
+  add_episode(a, 1, 3, true, true);
+  a.protect_stored();
+  for (int e = 2; e < 6; ++e) add_episode(a, e, 4, e % 2 == 0);
+  const float o = 900, act = 0.1f;
+  a.add(&o, &act, -1, &o, 1, false, false);  // open
+  siglab::nn::ByteWriter w;
+  a.save(w);
+  const auto bytes = w.take();
+  ReplayBuffer b(1, 1, 12);
+  siglab::nn::ByteReader r(bytes);
+  b.load(r);
+  CHECK(r.done());
+  CHECK((b.size() == a.size() && b.demo_count() == a.demo_count()));
+  // The same draws give the same windows, and the open episode ends the same way in both.
+  for (ReplayBuffer* x : {&a, &b}) {
+    x->add(&o, &act, -1, &o, 0, false, false);
+    x->end_episode(true, 0.9);
+  }
+  siglab::sdk::Rng ra(3), rb(3);
+  BatchStorage sa, sb;
+  sa.resize(16, 3, 1, 1);
+  sb.resize(16, 3, 1, 1);
+  a.sample_into(ra, 16, 3, sa, 0);
+  b.sample_into(rb, 16, 3, sb, 0);
+  CHECK(sa.obs == sb.obs);
+  CHECK(sa.valid == sb.valid);
+  CHECK(std::equal(sa.mc_return.begin(), sa.mc_return.end(), sb.mc_return.begin(),
+                   [](float x, float y) { return x == y || (std::isnan(x) && std::isnan(y)); }));
+  a.sample_demos_into(ra, 4, sa, 0);
+  b.sample_demos_into(rb, 4, sb, 0);
+  CHECK(sa.obs == sb.obs);
+
+  // Another shape, or a cut state, is refused and leaves the buffer as it was.
+  ReplayBuffer other(2, 1, 12);
+  siglab::nn::ByteReader r2(bytes);
+  CHECK_THROWS_WITH(other.load(r2), Catch::Contains("other dimensions or capacity"));
+  const std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + bytes.size() / 2);
+  ReplayBuffer c(1, 1, 12);
+  add_episode(c, 7, 2, true);
+  siglab::nn::ByteReader r3(cut);
+  CHECK_THROWS(c.load(r3));
+  CHECK(c.size() == 2);
+}

@@ -33,14 +33,22 @@ TEST_CASE("the job script runs one cell per task on scratch and moves its file",
   CHECK_THAT(s, Contains("keys=(\nk0\nk1\nk2\n)"));
   CHECK_THAT(s, Contains("${TMPDIR:-/tmp}"));
   CHECK_THAT(s, Contains("trap 'echo"));  // SIGTERM at the time limit: the file still moves
+  // Requeueable, warned 300 s (the default) before the limit, and the warning passed on to siglab.
+  CHECK_THAT(s, Contains("#SBATCH --requeue\n") && Contains("#SBATCH --signal=B:TERM@300\n") &&
+                    Contains("kill -TERM \"$pid\""));
+  // A task run again gets its cell's file and checkpoint back; the checkpoint moves after the file.
+  CHECK_THAT(s, Contains("cp -r \"$res-checkpoints\" \"$db-checkpoints\""));
+  CHECK(s.find("mv -f \"$part\" \"$res\"") < s.find("mv \"$part\" \"$res-checkpoints\""));
   CHECK_THAT(s, Contains("--index \"$i\" --db \"$db\" --quiet '--plugin-dir' '/p'"));
-  CHECK_THAT(s, Contains("mv -f \"$part\" \"$out/results/$key.db\""));
+  CHECK_THAT(s, Contains("res=\"$out/results/$key.db\"") && Contains("mv -f \"$part\" \"$res\""));
   CHECK(slurm_result_path("/r", "abc") == "/r/results/abc.db");
   // No partition or time: the cluster's defaults, no empty #SBATCH lines.
   SlurmOptions bare = o;
   bare.partition.clear();
   bare.time.clear();
   bare.max_parallel = 0;
+  bare.signal_grace = 0;
   const std::string b = slurm_script(cells, {0, 1, 2}, bare);
   CHECK_THAT(b, !Contains("--partition") && !Contains("--time") && Contains("#SBATCH --array=0-2\n"));
+  CHECK_THAT(b, !Contains("--signal"));
 }
