@@ -77,7 +77,7 @@ RunConfig resolve_run_config(const json& raw) {
   tc.eval_every = t.at("eval_every").get<int64_t>();
   tc.eval_episodes = t.at("eval_episodes").get<int64_t>();
   tc.log_every = t.at("log_every").get<int64_t>();
-  tc.checkpoint_every = t.at("checkpoint_every").get<int64_t>();
+  tc.checkpoint_every = t.value("checkpoint_every", int64_t{0});  // absent: see the schema
   const json& s = t.at("schedule");
   tc.schedule = {s.at("mode").get<std::string>(), s.at("switch_at").get<int64_t>(), s.at("f_less").get<double>()};
   if (tc.schedule.mode == "adaptive" && !c.generator)

@@ -64,6 +64,14 @@ std::string reference_run(const TempDir& dir, const std::string& config) {
   return db;
 }
 
+// Resumes run 1 of db to its end; its tables must then be the reference's.
+void resume_and_compare(const std::string& db, const std::string& reference) {
+  const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  require_same_tables(reference, db);
+}
+
 // Starts the run, kills it with SIGKILL at a random moment after its first checkpoint, resumes it
 // (again and again if it is killed before the next), and checks its tables against the reference.
 void kill_and_resume(const std::string& json, const char* tag) {
@@ -86,13 +94,10 @@ void kill_and_resume(const std::string& json, const char* tag) {
     return;
   }
   CHECK(query_one(db, "SELECT status FROM runs") == "running");
-  const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
-  INFO(r.out);
-  REQUIRE(r.exit_code == 0);
+  resume_and_compare(db, reference);
   CHECK(query_one(db, "SELECT status || ' ' || count(*) FROM runs") == "finished 1");
   CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'resume'") == "1");
   CHECK(query_one(db, "SELECT (SELECT env_steps FROM runs) = (SELECT max(env_steps) FROM scalars)") == "1");
-  require_same_tables(reference, db);
 }
 
 }  // namespace
@@ -127,10 +132,7 @@ TEST_CASE("every stop signal checkpoints, records the run as interrupted with it
     const std::string reason = query_one(db, "SELECT failure_reason FROM runs");
     const std::string at = reason.substr(reason.rfind(' ') + 1);
     CHECK(read_file(ckpt_of(db)).find("\"timestep\":" + at + "}") != std::string::npos);
-    const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
-    INFO(r.out);
-    REQUIRE(r.exit_code == 0);
-    require_same_tables(reference, db);
+    resume_and_compare(db, reference);
   }
 }
 
@@ -161,10 +163,7 @@ TEST_CASE("a stop during a long evaluation round ends it at once, and the resume
   // Stopped inside the round at 1000: a stop seen only between rounds would have let it finish.
   CHECK(query_one(db, "SELECT failure_reason FROM runs") == "interrupted by SIGINT at timestep 1000");
   CHECK(query_one(db, "SELECT count(*) FROM episodes WHERE kind = 'eval'") == "0");
-  const Result r = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
-  INFO(r.out);
-  REQUIRE(r.exit_code == 0);
-  require_same_tables(reference, db);
+  resume_and_compare(db, reference);
 }
 
 TEST_CASE("a truncated, a corrupt or a foreign checkpoint is refused naming the file, and the run stays as it was",
