@@ -92,7 +92,6 @@ int run_experiment(const Options& o, const std::string& command_line) {
     return kExitUsage;
   }
   const auto& config = session->config();
-  const std::string host_build = plugin::sha256_file("/proc/self/exe");
 
   // 2. The database and the run row: a new one, or the stopped one with its checkpoint loaded.
   std::unique_ptr<db::Database> database;
@@ -100,6 +99,8 @@ int run_experiment(const Options& o, const std::string& command_line) {
   std::optional<run::Checkpoint> checkpoint;
   run::CheckpointPlan plan;
   try {
+    // Checkpoints name the build that wrote them: a rebuilt siglab may lay out its state otherwise.
+    const std::string host_build = plugin::sha256_file("/proc/self/exe");
     database = std::make_unique<db::Database>(db::Database::open(o.db));
     if (resume_id > 0) {
       plan.path = run::checkpoint_path(o.db, resume_id);
@@ -158,8 +159,12 @@ int run_experiment(const Options& o, const std::string& command_line) {
                   << plan.path << "\n";
     }
   } catch (const std::exception& e) {
-    // Nothing of the run has changed yet: it stays as it was, for another try.
     std::cerr << "siglab run: " << e.what() << "\n";
+    if (!checkpoint) {
+      writer->finish(db::RunStatus::Failed, e.what(), 0);
+      return kExitRunFailed;
+    }
+    // A resume refused: nothing of the run has changed, it stays as it was for another try.
     writer->detach();
     return kExitUsage;
   }
