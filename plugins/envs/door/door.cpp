@@ -94,8 +94,11 @@ void Door::before_substep() {
   dJointSetHingeParam(hinge_, dParamVel, 0.0);
   dJointSetHingeParam(hinge_, dParamFMax,
                       latched() ? 1000.0 : kDamping * std::abs(dJointGetHingeAngleRate(hinge_)));
-  // The handle's spring: a force-limited motor turning it back up.
-  dJointSetHingeParam(handle_joint_, dParamVel, -kHandleReturn * handle_angle());
+  // The handle's spring: a force-limited motor turning it back up. On max(phi, 0): at rest the
+  // handle sits a hair below its stop at 0, where ODE applies a powered motor's full force as an
+  // external torque whenever its speed points away from the stop (the -5 phi of a negative phi
+  // would kick the light lever up by ~0.07 rad); a zero speed there presses it onto the stop.
+  dJointSetHingeParam(handle_joint_, dParamVel, -kHandleReturn * std::max(handle_angle(), 0.0));
 }
 
 bool Door::objects_finite() const { return odekit::finite_state(door_) && odekit::finite_state(handle_); }

@@ -30,7 +30,9 @@ void Lift::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_
   arm_.reset();
   make_world();
   // The table top is a plane (box-plane contacts are cheap), drawn as the table's slab.
-  odekit::add_floor(*world_, kTableTop, kCubeMu);
+  // The hand and the pads meet it too (a static geom accepts the arm only where the task says so).
+  const dGeomID table = odekit::add_floor(*world_, kTableTop, kCubeMu);
+  dGeomSetCollideBits(table, odekit::kObject | odekit::kGripper);
   world_->add_visual(odekit::box_shape(SIGLAB_SCENE_ROLE_FIXTURE, {kTableSize, kTableSize, 0.05},
                                        {0, 0, kTableTop - 0.025}));
   const odekit::Vec3 size{2 * half_[0], 2 * half_[1], 2 * half_[2]};

@@ -105,7 +105,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
   hand_ = dCreateBox(world.space(), kHandBox[0], kHandBox[1], kHandBox[2]);
   dGeomSetBody(hand_, links_[6]);
   set_geom_offset(hand_, hand7 * Eigen::Translation3d(0, 0, kHandBoxZ));
-  world.register_geom(hand_, kGripper, kObject, params.mu);
+  world.register_geom(hand_, kGripper, kObject | kStatic, params.mu);
   // Pads built closed (opening 0), so each slider reads the finger's opening; attached as
   // (finger, link 7) with the axis pointing outward: position (finger - link) . axis grows as it opens.
   const Vec3& ps = params.pad_size;
@@ -117,7 +117,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
     set_body_pose(b, base * f[7] * pad_in_hand(i, 0.0, ps[1]));
     dGeomID g = dCreateBox(world.space(), ps[0], ps[1], ps[2]);
     dGeomSetBody(g, b);
-    world.register_geom(g, kGripper, kObject, params.mu);
+    world.register_geom(g, kGripper, kObject | kStatic, params.mu);
     dJointID s = dJointCreateSlider(world.id(), nullptr);
     dJointAttach(s, b, links_[6]);
     const Eigen::Vector3d y = (i == 0 ? 1.0 : -1.0) * f[7].linear().col(1);

@@ -6,9 +6,10 @@ siglab_add_test(siglab_arm_test
   LINK siglab_odekit ${ARM_TASKS} Threads::Threads
   LABELS unit)
 target_include_directories(siglab_arm_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ode)
-# Seeded success-rate checks: 50 episodes per task and policy.
+# Seeded success-rate checks (50 episodes per task and policy) and the limits under 10,000 random
+# steps per task.
 siglab_add_test(siglab_arm_rates_test
-  SOURCES rates_test.cpp
+  SOURCES rates_test.cpp limits_test.cpp
   LINK ${ARM_TASKS}
   LABELS "unit;slow")
 target_include_directories(siglab_arm_rates_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ode)

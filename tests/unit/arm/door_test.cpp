@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using siglab::envs::Door;
@@ -70,6 +71,22 @@ TEST_CASE("door: latched, pulling on the handle does not open it; turned, it ope
   }
   CHECK(r.success);
   CHECK(handle_when_opening >= Door::kUnlatch);
+}
+
+TEST_CASE("door: the idle handle rests at 0 after reset and for 1,000 steps", "[arm][door][physics]") {
+  // Zero actions hold the arm 20 cm from the lever: nothing but the spring and the stop act on it.
+  CEnv env(api(), R"({"horizon": 1000})");
+  std::fill(env.act.begin(), env.act.end(), 0.0f);
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    REQUIRE(env.reset(seed) == SIGLAB_OK);
+    double worst = 0;
+    for (int t = 0; t < 1000; ++t) {
+      REQUIRE(env.step() == SIGLAB_OK);
+      worst = std::max(worst, std::abs(double(env.obs[13])));
+    }
+    INFO("seed " << seed);
+    CHECK(worst < 1e-4);  // [rad]; the old spring kicked it to 0.06 at the first step
+  }
 }
 
 TEST_CASE("door golden trajectory", "[arm][door][determinism]") {
