@@ -51,7 +51,10 @@ void Lift::build(const odekit::panda::Joints& q) {
   build_scene(q, {x, y, kTableTop + half_[2]}, yaw);
 }
 
-bool Lift::success() const { return odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess; }
+// Lifted and held: a random arm can flick the cube 4 cm up, and a toss is not a lift.
+bool Lift::success() const {
+  return odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess && arm_->pads_touch(cube_.geom);
+}
 
 void Lift::demo_act(std::span<float> act) {
   require_running("demo_act");

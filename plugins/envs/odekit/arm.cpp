@@ -170,6 +170,13 @@ Eigen::Isometry3d Arm::tcp() const { return Eigen::Translation3d(base()) * panda
 double Arm::finger(int i) const { return dJointGetSliderPosition(sliders_[i]); }
 double Arm::finger_rate(int i) const { return dJointGetSliderPositionRate(sliders_[i]); }
 
+bool Arm::pads_touch(dGeomID g) const {
+  dContactGeom c[1];
+  for (int i = 0; i < 2; ++i)
+    if (dCollide(pad_geom(i), g, 1, c, sizeof(dContactGeom)) == 0) return false;
+  return true;
+}
+
 bool Arm::finite() const {
   for (dBodyID b : links_)
     if (!finite_state(b)) return false;

@@ -66,6 +66,9 @@ class Arm {
   dBodyID link(int i) const { return links_[i]; }
   dBodyID finger_body(int i) const { return fingers_[i]; }
   dGeomID hand_geom() const { return hand_; }
+  dGeomID pad_geom(int i) const { return dBodyGetFirstGeom(fingers_[i]); }
+  // True if both pads touch geom g (a grasp, not a push or a toss).
+  bool pads_touch(dGeomID g) const;
   bool finite() const;
   // Moves every body to joint angles q and finger opening `opening`, at rest (reset, tests).
   void place(const panda::Joints& q, double opening);

@@ -75,6 +75,18 @@ TEST_CASE("lift: the closed gripper holds the cube while lifting; the open one c
   CHECK(odekit::position(env.cube().body)[2] < Lift::kTableTop + 0.03);
 }
 
+TEST_CASE("lift: a cube above the success height that the pads do not hold is no success", "[arm][lift]") {
+  // A random arm can flick the cube 4 cm up; only a held cube counts as lifted.
+  Lift env{default_context()};
+  std::vector<float> obs(42), act(7, 0.0f);
+  env.reset(7, obs);
+  const odekit::Vec3 c = odekit::position(env.cube().body);
+  dBodySetPosition(env.cube().body, c[0] + 0.2, c[1], Lift::kTableTop + 0.1);
+  const auto r = env.step(act, obs);
+  REQUIRE(odekit::position(env.cube().body)[2] > Lift::kTableTop + Lift::kLiftSuccess);
+  CHECK(!r.success);
+}
+
 TEST_CASE("lift golden trajectory", "[arm][lift][determinism]") {
   // Changes only on purpose (new dynamics, geometry or RNG use); same build, same machine kind.
   CEnv env(api());
