@@ -1,6 +1,7 @@
 #include "door.hpp"
 
 #include <odekit/state.hpp>
+#include <odekit/stops.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -70,14 +71,14 @@ void Door::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& offse
   dJointSetHingeAnchor(hinge_, hinge_point_.x(), hinge_point_.y(), hinge_point_.z());
   dJointSetHingeAxis(hinge_, 0, 0, 1);
   dJointSetHingeParam(hinge_, dParamLoStop, 0.0);
-  dJointSetHingeParam(hinge_, dParamHiStop, 1.6);
+  dJointSetHingeParam(hinge_, dParamHiStop, kHingeMax);
   handle_joint_ = dJointCreateHinge(world_->id(), nullptr);
   dJointAttach(handle_joint_, handle_, door_);
   const Eigen::Vector3d p = pivot.translation(), y = d.linear().col(1);
   dJointSetHingeAnchor(handle_joint_, p.x(), p.y(), p.z());
   dJointSetHingeAxis(handle_joint_, y.x(), y.y(), y.z());
   dJointSetHingeParam(handle_joint_, dParamLoStop, 0.0);
-  dJointSetHingeParam(handle_joint_, dParamHiStop, 1.0);
+  dJointSetHingeParam(handle_joint_, dParamHiStop, kHandleMax);
   dJointSetHingeParam(handle_joint_, dParamFMax, kHandleTorque);
   // The door frame's post, drawn only.
   world_->add_visual(odekit::box_shape(SIGLAB_SCENE_ROLE_FIXTURE, {0.03, 0.03, kHeight + 0.1},
@@ -99,6 +100,13 @@ void Door::before_substep() {
   // external torque whenever its speed points away from the stop (the -5 phi of a negative phi
   // would kick the light lever up by ~0.07 rad); a zero speed there presses it onto the stop.
   dJointSetHingeParam(handle_joint_, dParamVel, -kHandleReturn * std::max(handle_angle(), 0.0));
+}
+
+void Door::after_substep() {
+  // The stops hold under the arm's pushes (odekit/stops.hpp): the door carries the handle.
+  const dBodyID carried[] = {handle_};
+  odekit::hold_hinge(hinge_, 0.0, kHingeMax, carried);
+  odekit::hold_hinge(handle_joint_, 0.0, kHandleMax);
 }
 
 bool Door::objects_finite() const { return odekit::finite_state(door_) && odekit::finite_state(handle_); }

@@ -31,6 +31,7 @@ class Door final : public odekit::ArmEnv {
   static constexpr double kDamping = 0.1;     // hinge damping [N m s/rad]
   static constexpr double kHandleTorque = 0.3;  // the handle's return spring: torque limit [N m]
   static constexpr double kHandleReturn = 5.0;  // and return speed per radian turned [1/s]
+  static constexpr double kHingeMax = 1.6, kHandleMax = 1.0;  // upper stops [rad] (lower: 0)
   static constexpr double kUnlatch = 0.35;    // handle angle that frees the latch [rad]
   static constexpr double kSuccess = 0.3;     // hinge angle of success [rad]
   static constexpr double kOffset = 0.01, kYawJitter = 0.25;  // placement noise [m], [rad] (full width)
@@ -58,6 +59,7 @@ class Door final : public odekit::ArmEnv {
   bool success() const override { return hinge_angle() > kSuccess; }
   bool objects_finite() const override;
   void before_substep() override;
+  void after_substep() override;
   const odekit::Workspace& workspace() const override { return door_workspace(); }
   void build_scene(const odekit::panda::Joints& q, const odekit::Vec3& offset, double yaw);
   // The hand's orientation for holding the lever at handle angle phi with the door at theta.

@@ -7,6 +7,7 @@ add_library(siglab_odekit STATIC
   tabletop.cpp
   scene.cpp
   panda.cpp
+  stops.cpp
   arm_controller.cpp
   arm.cpp
   arm_task.cpp

@@ -2,6 +2,7 @@
 
 #include "odekit/gripper.hpp"
 #include "odekit/scene.hpp"
+#include "odekit/stops.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -151,6 +152,26 @@ void Arm::drive(double dt) {
   for (int i = 0; i < 2; ++i)
     dJointSetSliderParam(sliders_[i], dParamVel,
                          servo_speed(finger_target_, finger(i), params_.finger_gain, params_.finger_max_speed));
+}
+
+void Arm::hold_limits() {
+  // Joint i carries links i.. 7 and the pads; a correction of joint i leaves the later joints'
+  // angles and rates as they were.
+  dBodyID chain[panda::kDof + 2];
+  for (int i = 0; i < panda::kDof; ++i) chain[i] = links_[i];
+  chain[panda::kDof] = fingers_[0];
+  chain[panda::kDof + 1] = fingers_[1];
+  for (int i = 0; i < panda::kDof; ++i) {
+    const std::span<const dBodyID> distal(chain + i, chain + panda::kDof + 2);
+    hold_hinge(hinges_[i], panda::kLower[i] - reference_[i], panda::kUpper[i] - reference_[i], distal.subspan(1));
+    const double v = dJointGetHingeAngleRate(hinges_[i]), cap = panda::kMaxSpeed[i];
+    if (std::abs(v) <= cap) continue;
+    dVector3 a, p;
+    dJointGetHingeAxis(hinges_[i], a);
+    dJointGetHingeAnchor(hinges_[i], p);
+    add_turn_rate(distal, {a[0], a[1], a[2]}, {p[0], p[1], p[2]}, std::clamp(v, -cap, cap) - v);
+  }
+  for (dJointID s : sliders_) hold_slider(s, 0.0, panda::kFingerTravel);
 }
 
 panda::Joints Arm::q() const {

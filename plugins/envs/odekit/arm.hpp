@@ -50,8 +50,11 @@ class Arm {
   // Gripper command in [-1, 1]: -1 fully open (0.04 m per finger), +1 closed.
   void set_gripper(double command);
   // Prepares one substep: joint motor speeds from the controller, finger motor speeds. Then
-  // call World::step(dt).
+  // call World::step(dt), then hold_limits().
   void drive(double dt);
+  // After a physics step: every joint back within its range and speed limit, every finger
+  // within its travel (stops.hpp: contacts can push them past in one step).
+  void hold_limits();
 
   panda::Joints q() const;
   panda::Joints qd() const;

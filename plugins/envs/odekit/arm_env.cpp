@@ -58,7 +58,7 @@ siglab::sdk::StepResult ArmEnv::step(std::span<const float> act, std::span<float
   float a[7];
   for (int i = 0; i < 7; ++i) a[i] = std::clamp(act[i], -1.0f, 1.0f);
   apply_arm_action(*arm_, a, workspace());
-  run_arm_step(*world_, *arm_, config_.substeps, config_.dt, [this] { before_substep(); });
+  run_arm_step(*world_, *arm_, config_.substeps, config_.dt, [this] { before_substep(); }, [this] { after_substep(); });
   ++steps_;
   if (!arm_->finite() || !objects_finite()) {
     done_ = true;

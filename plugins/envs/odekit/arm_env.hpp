@@ -39,8 +39,9 @@ class ArmEnv : public siglab::sdk::Env {
   virtual bool success() const = 0;
   // True if the task's own bodies are all finite.
   virtual bool objects_finite() const = 0;
-  // Task mechanisms run before every physics substep.
+  // Task mechanisms run before every physics substep, and after it (once the arm's limits hold).
   virtual void before_substep() {}
+  virtual void after_substep() {}
   virtual const Workspace& workspace() const = 0;
 
   // Throws SIGLAB_E_BAD_STATE before reset or after the episode ended.

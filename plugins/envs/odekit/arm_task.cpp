@@ -47,11 +47,14 @@ void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws)
   arm.set_gripper(act[6]);
 }
 
-void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep) {
+void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep,
+                  const std::function<void()>& after_substep) {
   for (int k = 0; k < substeps; ++k) {
     arm.drive(dt);
     if (before_substep) before_substep();
     world.step(dt);
+    arm.hold_limits();
+    if (after_substep) after_substep();
   }
 }
 

@@ -57,8 +57,10 @@ struct Workspace {
 void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws);
 
 // One control step: `substeps` physics steps of dt, the controller run before each, and then
-// `before_substep` (task mechanisms that act every substep, such as a latch), if given.
-void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep = {});
+// `before_substep` (task mechanisms that act every substep, such as a latch), if given; after
+// each, the arm's limits are held and then `after_substep` runs (the task's own stops), if given.
+void run_arm_step(World& world, Arm& arm, int substeps, double dt, const std::function<void()>& before_substep = {},
+                  const std::function<void()>& after_substep = {});
 
 // A demonstrator's action: move the TCP toward `goal` (world) at up to `speed` action units per
 // axis, turn it toward `orientation`, gripper command `gripper`.

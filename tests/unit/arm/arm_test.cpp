@@ -1,6 +1,7 @@
 // The ODE arm: its bodies follow its kinematics, the Cartesian controller tracks commanded moves,
 // and no joint ever leaves its range.
 #include <odekit/arm_task.hpp>
+#include <odekit/stops.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -124,4 +125,43 @@ TEST_CASE("the proprio observation follows the spec's layout", "[arm][obs]") {
   CHECK(std::abs(obs[24] * r.x() + obs[25] * r.y() + obs[26] * r.z() + obs[27] * r.w()) == Approx(1.0));
   CHECK(obs[28] == Approx(0.04));
   CHECK(obs[29] == Approx(0.04));
+}
+
+TEST_CASE("a hinge or slider pushed past its stop is put back on it, its outward rate removed", "[arm][stops]") {
+  World world;
+  dBodyID a = dBodyCreate(world.id()), b = dBodyCreate(world.id());
+  dMass m;
+  dMassSetBoxTotal(&m, 0.1, 0.1, 0.02, 0.02);
+  dBodySetMass(a, &m);
+  dBodySetMass(b, &m);
+  dBodySetPosition(a, 0.05, 0, 0);
+  dBodySetPosition(b, 0, 0, 1);
+  dJointID hinge = dJointCreateHinge(world.id(), nullptr);
+  dJointAttach(hinge, a, nullptr);
+  dJointSetHingeAnchor(hinge, 0, 0, 0);
+  dJointSetHingeAxis(hinge, 0, 1, 0);
+  dJointID slider = dJointCreateSlider(world.id(), nullptr);
+  dJointAttach(slider, b, nullptr);
+  dJointSetSliderAxis(slider, 1, 0, 0);
+  // Within the stops nothing changes.
+  CHECK(!hold_hinge(hinge, -0.5, 0.5));
+  CHECK(!hold_slider(slider, -0.01, 0.01));
+  // 0.2 rad past the upper stop, turning further out; 3 cm past the lower one, sliding out.
+  const dBodyID turned[] = {a};
+  turn_bodies(turned, {0, 1, 0}, {0, 0, 0}, 0.7);
+  add_turn_rate(turned, {0, 1, 0}, {0, 0, 0}, 2.0);
+  dBodySetPosition(b, -0.04, 0, 1);
+  dBodySetLinearVel(b, -1.0, 0, 0);
+  REQUIRE(dJointGetHingeAngle(hinge) == Approx(0.7));
+  REQUIRE(dJointGetHingeAngleRate(hinge) == Approx(2.0));
+  CHECK(hold_hinge(hinge, -0.5, 0.5));
+  CHECK(hold_slider(slider, -0.01, 0.01));
+  CHECK(dJointGetHingeAngle(hinge) == Approx(0.5));
+  CHECK(dJointGetHingeAngleRate(hinge) == Approx(0).margin(1e-12));
+  CHECK(dJointGetSliderPosition(slider) == Approx(-0.01));
+  CHECK(dJointGetSliderPositionRate(slider) == Approx(0).margin(1e-12));
+  // The body stays on its hinge: its centre 5 cm from the axis, its velocity a pure turn.
+  const Vec3 p = position(a);
+  CHECK(std::hypot(p[0], p[2]) == Approx(0.05));
+  CHECK(p[1] == Approx(0).margin(1e-12));
 }

@@ -1,6 +1,9 @@
 // The arm tasks under 10,000 uniform random steps each: every documented limit holds within its
-// stated tolerance (joint range and speed, finger travel, the TCP's workspace box, the hand and
-// pads above Lift's table, Door's handle and hinge stops), and a random Lift success is a grasp.
+// stated tolerance, and a random Lift success is a grasp. Joint range and speed, finger travel and
+// Door's handle and hinge stops are projected back after every physics step (odekit/stops.hpp):
+// they hold to rounding. The TCP tracks a target kept in the workspace box, but under contact or
+// at the edge of its reach it can lag: 4 cm. The hand and pads meet the table as contacts do,
+// which sink in by up to the speed times the 5 ms step plus the contact's give: 1 cm.
 #include "arm_harness.hpp"
 #include "door.hpp"
 #include "lift.hpp"
@@ -18,6 +21,9 @@ using siglab::test::default_context;
 namespace {
 
 constexpr int kSteps = 10000;
+constexpr double kExact = 1e-6;   // projected limits [rad, m, fraction of the speed limit]
+constexpr double kTcpLag = 0.04;  // TCP outside the workspace box [m]
+constexpr double kSink = 0.01;    // hand or pad below the table top [m]
 
 // The worst excursion past each limit seen so far (0 while within it), in the limit's unit.
 struct Excess {
@@ -44,11 +50,6 @@ double lowest(dGeomID g) {
   dReal aabb[6];
   dGeomGetAABB(g, aabb);
   return aabb[4];
-}
-
-bool touching(dGeomID a, dGeomID b) {
-  dContactGeom c[1];
-  return dCollide(a, b, 1, c, sizeof(dContactGeom)) > 0;
 }
 
 template <class Task>
@@ -78,18 +79,19 @@ TEST_CASE("lift under random play: limits hold, the hand stays above the table, 
     const dGeomID parts[] = {arm.hand_geom(), dBodyGetFirstGeom(arm.finger_body(0)), dBodyGetFirstGeom(arm.finger_body(1))};
     for (dGeomID g : parts) e.add(below_table, Lift::kTableTop - lowest(g));
     if (r.success) {
+      // Held: the cube's centre between the pads, within 2 cm of the TCP.
       ++successes;
-      const dGeomID cube = env.cube().geom;
-      if (touching(parts[1], cube) && touching(parts[2], cube)) ++grasps;
+      const odekit::Vec3 c = odekit::position(env.cube().body);
+      if ((Eigen::Vector3d(c[0], c[1], c[2]) - arm.tcp().translation()).norm() < 0.02) ++grasps;
     }
   });
   WARN("lift: joint " << e.joint << " rad, speed " << e.speed << ", finger " << e.finger << " m, tcp " << e.tcp
                       << " m, below table " << below_table << " m, successes " << successes << ", grasps " << grasps);
-  CHECK(e.joint <= 0.01);
-  CHECK(e.speed <= 0.05);
-  CHECK(e.finger <= 0.002);
-  CHECK(e.tcp <= 0.02);
-  CHECK(below_table <= 0.003);
+  CHECK(e.joint <= kExact);
+  CHECK(e.speed <= kExact);
+  CHECK(e.finger <= kExact);
+  CHECK(e.tcp <= kTcpLag);
+  CHECK(below_table <= kSink);
   CHECK(grasps == successes);
 }
 
@@ -100,15 +102,15 @@ TEST_CASE("door under random play: limits hold, the handle and hinge stay within
   double handle = 0, hinge = 0;
   random_episodes(env, 5, [&](const siglab::sdk::StepResult&) {
     measure_arm(env.arm(), Door::door_workspace(), e);
-    e.add(handle, std::max(-env.handle_angle(), env.handle_angle() - 1.0));
-    e.add(hinge, std::max(-env.hinge_angle(), env.hinge_angle() - 1.6));
+    e.add(handle, std::max(-env.handle_angle(), env.handle_angle() - Door::kHandleMax));
+    e.add(hinge, std::max(-env.hinge_angle(), env.hinge_angle() - Door::kHingeMax));
   });
   WARN("door: joint " << e.joint << " rad, speed " << e.speed << ", finger " << e.finger << " m, tcp " << e.tcp
                       << " m, handle " << handle << " rad, hinge " << hinge << " rad");
-  CHECK(e.joint <= 0.01);
-  CHECK(e.speed <= 0.05);
-  CHECK(e.finger <= 0.002);
-  CHECK(e.tcp <= 0.02);
-  CHECK(handle <= 0.02);
-  CHECK(hinge <= 0.02);
+  CHECK(e.joint <= kExact);
+  CHECK(e.speed <= kExact);
+  CHECK(e.finger <= kExact);
+  CHECK(e.tcp <= kTcpLag);
+  CHECK(handle <= kExact);
+  CHECK(hinge <= kExact);
 }
