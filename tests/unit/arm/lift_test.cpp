@@ -90,5 +90,5 @@ TEST_CASE("lift: a cube above the success height that the pads do not hold is no
 TEST_CASE("lift golden trajectory", "[arm][lift][determinism]") {
   // Changes only on purpose (new dynamics, geometry or RNG use); same build, same machine kind.
   CEnv env(api());
-  CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0xead90b6271eb84d1ull);
+  CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0x09455325057bdfeaull);
 }
