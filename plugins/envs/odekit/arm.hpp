@@ -5,9 +5,10 @@
 // joint_torque) follow the Cartesian controller's joint velocities every substep. The hand is a
 // box geom on link 7; two finger pads are dynamic bodies on slider joints to link 7, each
 // opening 0..0.04 m from the centre line along the hand's y, driven by a force-limited velocity
-// motor. Only the hand and the pads collide (with kObject geoms): the other links are drawn, not
-// simulated as obstacles. Link gravity is off, as robosuite's operational-space controller
-// compensates gravity; the fingers and payload keep theirs.
+// motor. Only the hand and the pads collide (with kObject geoms, and with static geoms that
+// accept kGripper, such as Lift's table): the other links are drawn, not simulated as obstacles.
+// Link gravity is off, as robosuite's operational-space controller compensates gravity; the
+// fingers and payload keep theirs.
 //
 // The base frame is translated (not rotated) from the world: world = base + base-frame vector.
 #pragma once

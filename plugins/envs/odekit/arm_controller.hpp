@@ -1,7 +1,9 @@
 // odekit: the arm's Cartesian controller (no ODE). Each physics substep it turns the error between
 // the TCP pose and its target into joint velocities by damped least squares on the geometric
-// Jacobian, pulls the redundant (null-space) motion toward a rest posture, and keeps every joint
-// inside its speed limit and, over the substep, inside its position limits. ODE's hinge motors
+// Jacobian, with priorities (the TCP position, then its orientation, then a pull toward a rest
+// posture in the motion both leave free), and keeps every joint inside its speed limit and, over
+// the substep, inside its position limits (a joint that would leave its range is held and the
+// others re-solved without it, so the TCP keeps tracking). ODE's hinge motors
 // then track these velocities (dParamVel; the servo idiom Kp * (q_target - q) with
 // q_target = q + qdot * dt and Kp = 1 / dt).
 #pragma once

@@ -22,7 +22,7 @@ namespace odekit {
 // Collision categories (bit masks for dGeomSetCategoryBits).
 enum Category : unsigned long {
   kStatic = 1u << 0,   // table, walls: geoms without a body
-  kGripper = 1u << 1,  // palm and fingers: never collide with static geoms or each other
+  kGripper = 1u << 1,  // palm and fingers: never with each other; with a static geom only if it accepts kGripper
   kObject = 1u << 2,   // free blocks: collide with everything
 };
 
