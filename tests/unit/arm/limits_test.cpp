@@ -28,7 +28,7 @@ constexpr double kSink = 0.01;    // hand or pad below the table top [m]
 // The worst excursion past each limit seen so far (0 while within it), in the limit's unit.
 struct Excess {
   double joint = 0, speed = 0, finger = 0, tcp = 0;
-  void add(double& worst, double v) { worst = std::max(worst, v); }
+  static void add(double& worst, double v) { worst = std::max(worst, v); }
 };
 
 // Checks the arm after a step: joint range [rad], joint speed [fraction of its limit], finger
