@@ -6,6 +6,8 @@
 
 #include "odekit/gripper.hpp"
 
+#include <siglab/sdk/types.hpp>
+
 #include <span>
 
 namespace odekit {
@@ -17,13 +19,17 @@ void add_table_with_walls(World& world, double half_x, double half_y, double wal
 
 // One control step of `substeps` physics steps of `dt`: the palm target moves linearly from
 // `from` to `to` (as MuJoCo's interpolated position servos did in the original tasks), and the
-// kinematic palm lands exactly on each intermediate point.
+// force-limited palm lands exactly on each intermediate point unless something holds it back.
 void run_control_step(World& world, Gripper& gripper, const Vec3& from, const Vec3& to, int substeps, double dt);
 
 // Observation: gripper [x, y, z, yaw, finger0, finger1] relative to its start (yaw is always 0:
 // the palm does not turn; fingers are closing travel in m), then [x, y, z, qw, qx, qy, qz] of each
 // block in the world frame. out.size() must be 6 + 7 * blocks.size().
 void write_tabletop_obs(const Gripper& gripper, std::span<const Box> blocks, std::span<float> out);
+
+// The bounds of that layout the physics guarantees: each block's quaternion entries in [-1, 1];
+// positions are left unbounded.
+void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks);
 
 // Clips v to [lo, hi] per coordinate.
 Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi);
