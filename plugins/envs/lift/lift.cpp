@@ -30,7 +30,9 @@ void Lift::build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_
   arm_.reset();
   make_world();
   // The table top is a plane (box-plane contacts are cheap), drawn as the table's slab.
-  odekit::add_floor(*world_, kTableTop, kCubeMu);
+  // The hand and the pads meet it too (a static geom accepts the arm only where the task says so).
+  const dGeomID table = odekit::add_floor(*world_, kTableTop, kCubeMu);
+  dGeomSetCollideBits(table, odekit::kObject | odekit::kGripper);
   world_->add_visual(odekit::box_shape(SIGLAB_SCENE_ROLE_FIXTURE, {kTableSize, kTableSize, 0.05},
                                        {0, 0, kTableTop - 0.025}));
   const odekit::Vec3 size{2 * half_[0], 2 * half_[1], 2 * half_[2]};
@@ -49,7 +51,10 @@ void Lift::build(const odekit::panda::Joints& q) {
   build_scene(q, {x, y, kTableTop + half_[2]}, yaw);
 }
 
-bool Lift::success() const { return odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess; }
+// Lifted and held: a random arm can flick the cube 4 cm up, and a toss is not a lift.
+bool Lift::success() const {
+  return odekit::position(cube_.body)[2] > kTableTop + kLiftSuccess && arm_->pads_touch(cube_.geom);
+}
 
 void Lift::demo_act(std::span<float> act) {
   require_running("demo_act");

@@ -8,6 +8,7 @@ add_library(siglab_odekit STATIC
   tabletop_env.cpp
   scene.cpp
   panda.cpp
+  stops.cpp
   arm_controller.cpp
   arm.cpp
   arm_task.cpp

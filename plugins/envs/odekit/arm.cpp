@@ -2,6 +2,7 @@
 
 #include "odekit/gripper.hpp"
 #include "odekit/scene.hpp"
+#include "odekit/stops.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -105,7 +106,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
   hand_ = dCreateBox(world.space(), kHandBox[0], kHandBox[1], kHandBox[2]);
   dGeomSetBody(hand_, links_[6]);
   set_geom_offset(hand_, hand7 * Eigen::Translation3d(0, 0, kHandBoxZ));
-  world.register_geom(hand_, kGripper, kObject, params.mu);
+  world.register_geom(hand_, kGripper, kObject | kStatic, params.mu);
   // Pads built closed (opening 0), so each slider reads the finger's opening; attached as
   // (finger, link 7) with the axis pointing outward: position (finger - link) . axis grows as it opens.
   const Vec3& ps = params.pad_size;
@@ -117,7 +118,7 @@ Arm::Arm(World& world, const ArmParams& params, const panda::Joints& q, double o
     set_body_pose(b, base * f[7] * pad_in_hand(i, 0.0, ps[1]));
     dGeomID g = dCreateBox(world.space(), ps[0], ps[1], ps[2]);
     dGeomSetBody(g, b);
-    world.register_geom(g, kGripper, kObject, params.mu);
+    world.register_geom(g, kGripper, kObject | kStatic, params.mu);
     dJointID s = dJointCreateSlider(world.id(), nullptr);
     dJointAttach(s, b, links_[6]);
     const Eigen::Vector3d y = (i == 0 ? 1.0 : -1.0) * f[7].linear().col(1);
@@ -153,6 +154,26 @@ void Arm::drive(double dt) {
                          servo_speed(finger_target_, finger(i), params_.finger_gain, params_.finger_max_speed));
 }
 
+void Arm::hold_limits() {
+  // Joint i carries links i.. 7 and the pads; a correction of joint i leaves the later joints'
+  // angles and rates as they were.
+  dBodyID chain[panda::kDof + 2];
+  for (int i = 0; i < panda::kDof; ++i) chain[i] = links_[i];
+  chain[panda::kDof] = fingers_[0];
+  chain[panda::kDof + 1] = fingers_[1];
+  for (int i = 0; i < panda::kDof; ++i) {
+    const std::span<const dBodyID> distal(chain + i, chain + panda::kDof + 2);
+    hold_hinge(hinges_[i], panda::kLower[i] - reference_[i], panda::kUpper[i] - reference_[i], distal.subspan(1));
+    const double v = dJointGetHingeAngleRate(hinges_[i]), cap = panda::kMaxSpeed[i];
+    if (std::abs(v) <= cap) continue;
+    dVector3 a, p;
+    dJointGetHingeAxis(hinges_[i], a);
+    dJointGetHingeAnchor(hinges_[i], p);
+    add_turn_rate(distal, {a[0], a[1], a[2]}, {p[0], p[1], p[2]}, std::clamp(v, -cap, cap) - v);
+  }
+  for (dJointID s : sliders_) hold_slider(s, 0.0, panda::kFingerTravel);
+}
+
 panda::Joints Arm::q() const {
   panda::Joints q;
   for (int i = 0; i < panda::kDof; ++i) q[i] = reference_[i] + dJointGetHingeAngle(hinges_[i]);
@@ -169,6 +190,13 @@ Eigen::Isometry3d Arm::tcp() const { return Eigen::Translation3d(base()) * panda
 
 double Arm::finger(int i) const { return dJointGetSliderPosition(sliders_[i]); }
 double Arm::finger_rate(int i) const { return dJointGetSliderPositionRate(sliders_[i]); }
+
+bool Arm::pads_touch(dGeomID g) const {
+  dContactGeom c[1];
+  for (int i = 0; i < 2; ++i)
+    if (dCollide(pad_geom(i), g, 1, c, sizeof(dContactGeom)) == 0) return false;
+  return true;
+}
 
 bool Arm::finite() const {
   for (dBodyID b : links_)

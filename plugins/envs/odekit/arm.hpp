@@ -5,9 +5,10 @@
 // joint_torque) follow the Cartesian controller's joint velocities every substep. The hand is a
 // box geom on link 7; two finger pads are dynamic bodies on slider joints to link 7, each
 // opening 0..0.04 m from the centre line along the hand's y, driven by a force-limited velocity
-// motor. Only the hand and the pads collide (with kObject geoms): the other links are drawn, not
-// simulated as obstacles. Link gravity is off, as robosuite's operational-space controller
-// compensates gravity; the fingers and payload keep theirs.
+// motor. Only the hand and the pads collide (with kObject geoms, and with static geoms that
+// accept kGripper, such as Lift's table): the other links are drawn, not simulated as obstacles.
+// Link gravity is off, as robosuite's operational-space controller compensates gravity; the
+// fingers and payload keep theirs.
 //
 // The base frame is translated (not rotated) from the world: world = base + base-frame vector.
 #pragma once
@@ -50,8 +51,11 @@ class Arm {
   // Gripper command in [-1, 1]: -1 fully open (0.04 m per finger), +1 closed.
   void set_gripper(double command);
   // Prepares one substep: joint motor speeds from the controller, finger motor speeds. Then
-  // call World::step(dt).
+  // call World::step(dt), then hold_limits().
   void drive(double dt);
+  // After a physics step: every joint back within its range and speed limit, every finger
+  // within its travel (stops.hpp: contacts can push them past in one step).
+  void hold_limits();
 
   panda::Joints q() const;
   panda::Joints qd() const;
@@ -66,6 +70,9 @@ class Arm {
   dBodyID link(int i) const { return links_[i]; }
   dBodyID finger_body(int i) const { return fingers_[i]; }
   dGeomID hand_geom() const { return hand_; }
+  dGeomID pad_geom(int i) const { return dBodyGetFirstGeom(fingers_[i]); }
+  // True if both pads touch geom g (a grasp, not a push or a toss).
+  bool pads_touch(dGeomID g) const;
   bool finite() const;
   // Moves every body to joint angles q and finger opening `opening`, at rest (reset, tests).
   void place(const panda::Joints& q, double opening);
