@@ -25,11 +25,16 @@ siglab::sdk::EnvSpec ArmEnv::spec() const {
   s.has_demonstrator = true;
   s.demo_episodes = 100;  // MCAC's count for this task (algorithms.md)
   s.control_dt = config_.substeps * config_.dt;
-  // Proprio (the last 32): cos(q) and sin(q), then after q' (7) and the eef position (3) its
-  // quaternion; the object part before it and the rest are left unbounded.
+  // Proprio (the last 32): cos(q), sin(q), q' (held within the speed limits by odekit/stops, up
+  // to float rounding: 1e-3 of margin), the eef position (unbounded), its quaternion, the finger
+  // openings (held in [0, 0.04]) and their speeds (unbounded). The object part is left unbounded.
   const uint32_t proprio = obs_dim_ - 32;
   s.bound_obs(proprio, 14, -1.0f, 1.0f);
+  using panda::kDof, panda::kMaxSpeed, panda::kFingerTravel;
+  for (uint32_t j = 0; j < kDof; ++j)
+    s.bound_obs(proprio + 14 + j, 1, -float(kMaxSpeed[j]) - 1e-3f, float(kMaxSpeed[j]) + 1e-3f);
   s.bound_obs(proprio + 24, 4, -1.0f, 1.0f);
+  s.bound_obs(proprio + 28, 2, -1e-4f, float(kFingerTravel) + 1e-4f);
   return s;
 }
 

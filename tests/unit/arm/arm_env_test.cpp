@@ -94,3 +94,11 @@ TEMPLATE_TEST_CASE("arm task: instances in two threads give the serial trajector
   CHECK(got[0] == want);
   CHECK(got[1] == want);
 }
+
+TEMPLATE_TEST_CASE("arm task: observations stay inside the bounds the spec declares", "[arm][bounds]", Lift, Door) {
+  CEnv env(siglab::sdk::detail::env_table<TestType>());
+  REQUIRE(env.ok());
+  REQUIRE(env.spec().obs_low != nullptr);
+  CHECK(siglab::test::obs_bounds_violation(env, 10, false) == "");
+  CHECK(siglab::test::obs_bounds_violation(env, 3, true) == "");
+}
