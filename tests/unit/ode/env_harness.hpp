@@ -92,23 +92,16 @@ inline uint64_t trajectory_hash(CEnv& env, uint64_t seed, int steps) {
   return h;
 }
 
-// The first observation entry outside the bounds the spec declares (ABI 1.2), over `episodes`
-// seeded episodes of the demonstrator or random actions, as "entry i = v at step t"; empty when
-// every observation stayed inside them (or the spec declares none).
-inline std::string obs_bounds_violation(CEnv& env, int episodes, bool demo, uint64_t first_seed = 300) {
-  const siglab_env_spec& spec = env.spec();
-  if (spec.obs_low == nullptr || spec.obs_high == nullptr) return "";
+// Plays `episodes` seeded episodes (seeds first_seed, first_seed + 1, ...) with the demonstrator or
+// uniform random actions (drawn from an Rng seeded with first_seed). on_step(t) is called after the
+// reset (t = 0) and after every step; returning false stops everything. on_end() after each episode.
+template <class OnStep, class OnEnd>
+void play_episodes(CEnv& env, int episodes, bool demo, uint64_t first_seed, OnStep on_step, OnEnd on_end) {
   sdk::Rng rng(first_seed);
-  auto check = [&](int t) -> std::string {
-    for (uint32_t i = 0; i < spec.obs_dim; ++i)
-      if (!(env.obs[i] >= spec.obs_low[i] && env.obs[i] <= spec.obs_high[i]))
-        return "entry " + std::to_string(i) + " = " + std::to_string(env.obs[i]) + " at step " + std::to_string(t);
-    return "";
-  };
   for (int e = 0; e < episodes; ++e) {
     if (env.reset(first_seed + e) != SIGLAB_OK) throw std::runtime_error(env.last_error());
     int t = 0;
-    if (auto v = check(t); !v.empty()) return v;
+    if (!on_step(t)) return;
     do {
       if (demo) {
         if (env.demo() != SIGLAB_OK) throw std::runtime_error(env.last_error());
@@ -116,29 +109,36 @@ inline std::string obs_bounds_violation(CEnv& env, int episodes, bool demo, uint
         env.random_action(rng);
       }
       if (env.step() != SIGLAB_OK) throw std::runtime_error(env.last_error());
-      if (auto v = check(++t); !v.empty()) return v;
+      if (!on_step(++t)) return;
     } while (!env.ended());
+    on_end();
   }
-  return "";
+}
+
+// The first observation entry outside the bounds the spec declares (ABI 1.2), as "entry i = v at
+// step t"; empty when every observation stayed inside them (or the spec declares none).
+inline std::string obs_bounds_violation(CEnv& env, int episodes, bool demo, uint64_t first_seed = 300) {
+  const siglab_env_spec& spec = env.spec();
+  if (spec.obs_low == nullptr || spec.obs_high == nullptr) return "";
+  std::string violation;
+  auto inside = [&](int t) {
+    for (uint32_t i = 0; i < spec.obs_dim; ++i)
+      if (!(env.obs[i] >= spec.obs_low[i] && env.obs[i] <= spec.obs_high[i])) {
+        violation = "entry " + std::to_string(i) + " = " + std::to_string(env.obs[i]) + " at step " + std::to_string(t);
+        return false;
+      }
+    return true;
+  };
+  play_episodes(env, episodes, demo, first_seed, inside, [] {});
+  return violation;
 }
 
 // Fraction of `episodes` seeded episodes that end in success, with the demonstrator or uniform
 // random actions.
 inline double success_rate(CEnv& env, int episodes, bool demo, uint64_t first_seed = 100) {
-  sdk::Rng rng(first_seed);
   int successes = 0;
-  for (int e = 0; e < episodes; ++e) {
-    if (env.reset(first_seed + e) != SIGLAB_OK) throw std::runtime_error(env.last_error());
-    do {
-      if (demo) {
-        if (env.demo() != SIGLAB_OK) throw std::runtime_error(env.last_error());
-      } else {
-        env.random_action(rng);
-      }
-      if (env.step() != SIGLAB_OK) throw std::runtime_error(env.last_error());
-    } while (!env.ended());
-    successes += env.result.success ? 1 : 0;
-  }
+  play_episodes(env, episodes, demo, first_seed, [](int) { return true; },
+                [&] { successes += env.result.success ? 1 : 0; });
   return static_cast<double>(successes) / episodes;
 }
 
