@@ -26,6 +26,16 @@ endif()
 if(SIGLAB_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The env plugins, their tests and their bench call this first: they are built for the plain
+# target baseline even with SIGLAB_NATIVE, so an env's trajectories (and the golden hashes that pin
+# them) depend on the compiler and the Debian packages, not on the CPU model. With -march=native,
+# Lift's and Door's hashes differed between a Zen 4 and a Xeon (Eigen's FMA and vector paths in
+# the arm's controller); the physics is ODE's, a Debian build, so the speed cost is small.
+macro(siglab_portable_floating_point)
+  get_directory_property(_siglab_options COMPILE_OPTIONS)
+  list(REMOVE_ITEM _siglab_options -march=native)
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "${_siglab_options}")
+endmacro()
 if(SIGLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

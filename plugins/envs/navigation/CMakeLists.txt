@@ -1,5 +1,6 @@
 # Navigation: the task class as a static library (tests use it through the SDK's C table) and the
 # plugin module around it.
+siglab_portable_floating_point()  # CPU-independent trajectories (root CMakeLists.txt)
 add_library(siglab_navigation_core STATIC navigation.cpp)
 target_include_directories(siglab_navigation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(siglab_navigation_core PUBLIC siglab_odekit)

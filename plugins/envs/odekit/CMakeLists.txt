@@ -1,4 +1,5 @@
 # odekit: the ODE toolkit the physical tasks share (a static library linked into each plugin).
+siglab_portable_floating_point()  # CPU-independent trajectories (root CMakeLists.txt)
 add_library(siglab_odekit STATIC
   ode_runtime.cpp
   world.cpp

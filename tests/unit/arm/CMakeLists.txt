@@ -1,5 +1,6 @@
 # The Panda arm in odekit (kinematics, controller, ODE arm) and the two arm tasks, Lift and Door.
 # The env harness is shared with the ODE tasks' tests.
+siglab_portable_floating_point()  # CPU-independent trajectories (root CMakeLists.txt)
 set(ARM_TASKS siglab_lift_core siglab_door_core)
 siglab_add_test(siglab_arm_test
   SOURCES panda_test.cpp arm_test.cpp arm_env_test.cpp lift_test.cpp door_test.cpp

@@ -91,5 +91,5 @@ TEST_CASE("door: the idle handle rests at 0 after reset and for 1,000 steps", "[
 
 TEST_CASE("door golden trajectory", "[arm][door][determinism]") {
   CEnv env(api());
-  CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0x03ff34b2205255f6ull);
+  CHECK(siglab::test::trajectory_hash(env, 2026, 120) == 0x6660fbd761ac68f2ull);
 }
