@@ -27,12 +27,13 @@ runs="(SELECT MAX(run_id) FROM runs r2 JOIN experiments x2 ON x2.experiment_id =
         WHERE x2.name = 'quickstart-main' AND r2.generator = r.generator)"
 per_run="SELECT r.run_id, CASE r.generator WHEN 'none' THEN 'SM' ELSE 'SM + SIG' END AS run, r.seed,
        (SELECT success_rate FROM v_eval e WHERE e.run_id = r.run_id ORDER BY timestep DESC LIMIT 1) AS final_success,
-       (SELECT MIN(timestep) FROM v_eval e WHERE e.run_id = r.run_id AND success_rate >= 0.8) AS first_t_success_0_8,
+       COALESCE((SELECT CAST(MIN(timestep) AS TEXT) FROM v_eval e WHERE e.run_id = r.run_id AND success_rate >= 0.8),
+                'never') AS first_t_success_0_8,
        COALESCE(CAST(es.switch_timestep AS TEXT), 'no switch') AS t_sig,
        r.env_steps, r.total_timesteps AS t_task
 FROM runs r JOIN v_env_steps es ON es.run_id = r.run_id
 WHERE r.run_id = $runs ORDER BY r.run_id"
-delta="SELECT k0, k1, COALESCE(printf('%.3f', delta), 'N/A (a side never reached the threshold)') AS delta,
+delta="SELECT k0, k1, CASE WHEN delta IS NULL THEN 'N/A (a side never reached the threshold)' ELSE printf('%.3f', delta) END AS delta,
        n0_success || '/' || n0 AS sm_reached, n1_success || '/' || n1 AS sig_reached
 FROM v_reduction_ratio WHERE experiment = 'quickstart-main' AND algorithm = 'sac' AND generator = 'sig'"
 
