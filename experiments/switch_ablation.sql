@@ -6,7 +6,9 @@ SELECT s.algorithm || CASE s.mcac WHEN 1 THEN '+MCAC' ELSE '' END AS algorithm, 
        round(s.fixed_success_rate, 2) AS fixed_success,
        s.adaptive_n, round(s.adaptive_switch_timestep) AS adaptive_t_sig, round(s.adaptive_env_steps) AS adaptive_kappa,
        round(s.adaptive_success_rate, 2) AS adaptive_success, s.adaptive_no_switch,
-       printf('%.2f%%', 100 * f.delta) AS fixed_delta, printf('%.2f%%', 100 * a.delta) AS adaptive_delta
+       -- delta is N/A unless both sides reached the threshold (eq. 17): printf would turn NULL into 0.00%.
+       CASE WHEN f.delta IS NULL THEN 'N/A' ELSE printf('%.2f%%', 100 * f.delta) END AS fixed_delta,
+       CASE WHEN a.delta IS NULL THEN 'N/A' ELSE printf('%.2f%%', 100 * a.delta) END AS adaptive_delta
 FROM v_switch_ablation s
 LEFT JOIN v_reduction_ratio f ON f.experiment_id = s.experiment_id AND f.algorithm = s.algorithm
      AND f.mcac IS s.mcac AND f.env = s.env AND f.generator = s.generator AND f.avm IS s.avm

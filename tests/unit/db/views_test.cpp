@@ -275,3 +275,23 @@ TEST_CASE("v_sig_levels and v_sig_imagination turn SIG's per-step counts into sh
   CHECK(test::rows(db, "SELECT round(terminal_share, 3), round(rejected_share, 3) FROM v_sig_imagination") ==
         std::vector<std::vector<std::string>>{{"0.2", "0.75"}});
 }
+
+TEST_CASE("the ready queries print delta as N/A, never as 0, where a side never reached the threshold", "[db]") {
+  TempDir tmp;
+  auto db = Database::open(tmp.file("na.db"));
+  write_run(db, {.env = "navigation", .seed = 1, .success_by_round = {0.0, 0.25}});  // baseline never reaches
+  write_run(db, {.env = "navigation", .generator = "sig", .switch_mode = "adaptive", .seed = 1,
+                 .success_by_round = {0.5, 1.0}, .final_env_steps = 300, .switch_at = 100});
+  for (const char* file : {"table2.sql", "switch_ablation.sql"}) {
+    INFO(file);
+    std::ifstream f(std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments/" + file);
+    std::string sql((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    // Run them over this grid whatever experiment name they filter on.
+    for (const char* name : {"'switch-ablation'", "'table2'"})
+      for (size_t at = sql.find(name); at != std::string::npos; at = sql.find(name)) sql.replace(at, std::string(name).size(), "'grid'");
+    const auto rows = test::rows(db, sql);
+    REQUIRE_FALSE(rows.empty());
+    for (const auto& row : rows)
+      for (const auto& cell : row) CHECK(cell.find("0.00%") == std::string::npos);
+  }
+}
