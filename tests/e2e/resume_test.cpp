@@ -9,6 +9,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -54,10 +55,12 @@ std::string ckpt_of(const std::string& db, int run_id = 1) {
   return db + "-checkpoints/run-" + std::to_string(run_id) + ".ckpt";
 }
 
-// The run left alone, into its own file.
-std::string reference_run(const TempDir& dir, const std::string& config) {
+// The run left alone, into its own file; *seconds (if given) is how long it took.
+std::string reference_run(const TempDir& dir, const std::string& config, double* seconds = nullptr) {
   const std::string db = dir.file("reference.db");
+  const auto t0 = std::chrono::steady_clock::now();
   const Result r = run_siglab({"run", config, "--db", db, "--quiet"});
+  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   INFO(r.out);
   REQUIRE(r.exit_code == 0);
   CHECK_FALSE(fs::exists(ckpt_of(db)));  // a finished run keeps no checkpoint
@@ -77,19 +80,26 @@ void resume_and_compare(const std::string& db, const std::string& reference) {
 void kill_and_resume(const std::string& json, const char* tag) {
   TempDir dir(tag);
   const std::string config = write_config(dir, json);
-  const std::string reference = reference_run(dir, config);
+  double reference_s = 0;
+  const std::string reference = reference_run(dir, config, &reference_s);
   const std::string db = dir.file("killed.db");
+  // A random moment within the first 40% of the run's length after its first checkpoint (at 15%
+  // of it): scaled by how fast this machine ran the reference, so a fast idle machine does not
+  // finish the run before the kill, and a loaded one still kills it mid-run.
   std::random_device rd;
-  const unsigned delay_ms = rd() % 400;
+  const unsigned window_ms = std::max(1u, unsigned(400.0 * reference_s));
+  const unsigned delay_ms = rd() % window_ms;
   INFO("SIGKILL " << delay_ms << " ms after the first checkpoint");
   const int pid = start_siglab({"run", config, "--db", db, "--quiet"});
   REQUIRE(wait_for_file(ckpt_of(db), 120));
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   kill(pid, SIGKILL);
   const int killed = wait_exit(pid);
-  if (killed == 0) WARN("the run finished before the kill: only a resume of a finished run is refused here");
   REQUIRE((killed == 128 + SIGKILL || killed == 0));
-  if (killed == 0) {
+  // Killed after it had recorded its end (while removing its checkpoint, say): nothing to resume.
+  const bool ended = killed == 0 || query_one(db, "SELECT status FROM runs") == "finished";
+  if (ended) WARN("the run finished before the kill: only a resume of a finished run is refused here");
+  if (ended) {
     CHECK(run_siglab({"run", "--resume", "1", "--db", db}).exit_code == 2);
     return;
   }

@@ -9,6 +9,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <random>
@@ -42,7 +43,9 @@ TEST_CASE("a killed sweep run again resumes its cell from the checkpoint: the ta
   TempDir dir("sweep-resume");
   write_file(dir.file("sig.sweep.json"), kSigSweep);
   const std::string sweep = dir.file("sig.sweep.json");
+  const auto t0 = std::chrono::steady_clock::now();
   const Result ref = sweep_run(sweep, dir.file("ref"));
+  const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   INFO(ref.out);
   REQUIRE(ref.exit_code == 0);
   const auto keys = manifest_keys(dir.file("ref/manifest.jsonl"));
@@ -50,8 +53,10 @@ TEST_CASE("a killed sweep run again resumes its cell from the checkpoint: the ta
   const std::string reference = dir.file("ref/cells/" + keys[0] + ".db");
   const std::string cell = dir.file("cut/cells/" + keys[0] + ".db");
 
+  // A random moment within the first 40% of the reference's length after the first checkpoint,
+  // scaled to this machine's speed, so that the kill lands mid-run on a fast idle machine too.
   std::random_device rd;
-  const unsigned delay_ms = rd() % 300;
+  const unsigned delay_ms = rd() % std::max(1u, unsigned(400.0 * ref_s));
   INFO("sweep killed " << delay_ms << " ms after its cell's first checkpoint");
   const int sweep_pid = start_siglab({"sweep", "run", sweep, "--jobs", "1", "--db-dir", dir.file("cut")});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
