@@ -27,29 +27,30 @@ struct SamplerContext {
   rl::BatchStorage storage;
 };
 
-siglab_status sample_cb(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* out) {
+// Fills rows of the context's storage with `fill` and hands the caller a view of them (written
+// up to the caller's struct_size). Refuses an empty buffer, a missing out and n = 0.
+template <class Fill>
+siglab_status hand_out(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* out, Fill fill) {
   auto* c = static_cast<SamplerContext*>(ctx);
   if (c->buffer->size() == 0 || out == nullptr || n == 0) return SIGLAB_E_BAD_STATE;
-  seq_len = std::max<uint32_t>(seq_len, 1);
   c->storage.resize(n, seq_len, c->buffer->obs_dim(), c->buffer->act_dim());
-  c->buffer->sample_into(*c->rng, n, seq_len, c->storage, 0);
-  const uint32_t caller_size = out->struct_size;
+  fill(*c);
   sdk::write_sized(out, c->storage.view());
-  out->struct_size = caller_size;
   return SIGLAB_OK;
+}
+
+siglab_status sample_cb(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* out) {
+  seq_len = std::max<uint32_t>(seq_len, 1);
+  return hand_out(ctx, n, seq_len, out,
+                  [&](SamplerContext& c) { c.buffer->sample_into(*c.rng, n, seq_len, c.storage, 0); });
 }
 uint64_t size_cb(void* ctx) { return static_cast<SamplerContext*>(ctx)->buffer->size(); }
 
 siglab_status sample_distinct_cb(void* ctx, uint32_t n, siglab_batch* out) {
-  auto* c = static_cast<SamplerContext*>(ctx);
-  if (c->buffer->size() == 0 || out == nullptr || n == 0) return SIGLAB_E_BAD_STATE;
-  const uint32_t m = uint32_t(std::min<uint64_t>(n, c->buffer->size()));
-  c->storage.resize(m, 1, c->buffer->obs_dim(), c->buffer->act_dim());
-  c->buffer->sample_distinct_into(*c->rng, m, c->storage, 0);
-  const uint32_t caller_size = out->struct_size;
-  sdk::write_sized(out, c->storage.view());
-  out->struct_size = caller_size;
-  return SIGLAB_OK;
+  // min(n, size) rows: a buffer smaller than the request gives all it holds, once each.
+  const uint32_t m = uint32_t(std::min<uint64_t>(n, static_cast<SamplerContext*>(ctx)->buffer->size()));
+  return hand_out(ctx, m, 1, out,
+                  [&](SamplerContext& c) { c.buffer->sample_distinct_into(*c.rng, m, c.storage, 0); });
 }
 
 struct PolicyContext {
