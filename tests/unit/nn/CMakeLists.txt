@@ -17,7 +17,7 @@ endif()
 # GQE, OEFD, CQL and MCAC across all five (the cores built on SAC and TD3).
 if(TARGET siglab_gqe_core AND TARGET siglab_oefd_core AND TARGET siglab_cql_core)
   siglab_add_test(siglab_algorithms_ext_test
-    SOURCES gqe_test.cpp oefd_test.cpp cql_test.cpp mcac_all_test.cpp
+    SOURCES gqe_test.cpp oefd_test.cpp cql_test.cpp mcac_all_test.cpp golden_test.cpp
     LINK siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_rl
     LABELS unit)
 endif()

@@ -4,6 +4,7 @@ if(NOT TARGET siglab_sig_core)
 endif()
 siglab_add_test(siglab_sig_test
   SOURCES ssg_test.cpp reward_filter_test.cpp reward_model_test.cpp sii_test.cpp imagination_test.cpp sig_test.cpp
+          ssg_golden_test.cpp
   LINK siglab_sig_core
   LABELS unit)
 
