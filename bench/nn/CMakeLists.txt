@@ -41,5 +41,5 @@ endif()
 # GQE, OEFD and CQL update rates (and SAC beside them at the same sizes).
 if(TARGET siglab_gqe_core AND TARGET siglab_oefd_core AND TARGET siglab_cql_core)
   add_executable(siglab_algorithms_bench algorithms_bench.cpp)
-  target_link_libraries(siglab_algorithms_bench PRIVATE siglab_gqe_core siglab_oefd_core siglab_cql_core)
+  target_link_libraries(siglab_algorithms_bench PRIVATE siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_rl)
 endif()

@@ -1,7 +1,7 @@
 // siglab_algorithms_bench: the update rate of the five algorithm classes at the spec's defaults
 // and at the sizes the Navigation curves use (docs/results.md); prints figures, asserts nothing.
 //
-//   siglab_algorithms_bench [--quick]
+//   siglab_algorithms_bench [--quick] [--only ALGO]     (ALGO: sac, gqe, oefd or cql)
 //
 // One thread, CPU time of this thread (a loaded machine slows the wall clock, not this figure
 // much; run it on an idle one anyway). Synthetic batches: windows are all valid (the GQE worst
@@ -9,6 +9,7 @@
 #include "cql.hpp"
 #include "gqe.hpp"
 #include "oefd.hpp"
+#include "rl/replay_buffer.hpp"
 
 #include <siglab/sdk/random.hpp>
 
@@ -23,6 +24,8 @@ using namespace siglab;
 namespace {
 
 bool quick = false;
+std::string only;  // run only this algorithm's rows (empty: all)
+bool wanted(const char* algo) { return only.empty() || only == algo; }
 
 double thread_seconds() {
   timespec ts{};
@@ -69,6 +72,43 @@ struct Windows {
   }
 };
 
+// Windows of seq_len steps sampled from a replay buffer of `stored` transitions in episodes of
+// 20-100 steps (Navigation's horizon is 100), every third ending in a terminal: the invalid tail
+// steps and overlapping windows a real run hands GQE.
+struct BufferWindows {
+  rl::ReplayBuffer buffer;
+  rl::BatchStorage storage;
+  siglab_batch view{};
+  double valid_share = 0;
+  BufferWindows(uint32_t n, uint32_t seq_len, uint32_t od, uint32_t ad, std::size_t stored)
+      : buffer(od, ad, stored) {
+    sdk::Rng rng(2);
+    std::vector<float> obs(od), next(od), act(ad);
+    auto fill = [&](std::vector<float>& v) {
+      for (float& x : v) x = static_cast<float>(rng.uniform(-1, 1));
+    };
+    for (int episode = 0; buffer.size() + 100 <= stored; ++episode) {
+      const int length = 20 + static_cast<int>(rng.below(81));
+      const bool terminal = episode % 3 == 0;
+      fill(obs);
+      for (int k = 0; k < length; ++k) {
+        fill(act);
+        fill(next);
+        buffer.add(obs.data(), act.data(), -1.0f, next.data(), terminal && k + 1 == length ? 0.0f : 1.0f, false,
+                   false);
+        obs = next;
+      }
+      buffer.end_episode(terminal, 0.99);
+    }
+    storage.resize(n, seq_len, od, ad);
+    buffer.sample_into(rng, n, seq_len, storage, 0);
+    view = storage.view();
+    const std::size_t rows = std::size_t{n} * seq_len;
+    for (std::size_t k = 0; k < rows; ++k) valid_share += view.valid[k] != 0;
+    valid_share /= static_cast<double>(rows);
+  }
+};
+
 void row(const char* algo, const std::string& what, int od, int ad, double s) {
   std::printf("%-5s %-38s %2d/%-3d %10.3f %10.1f\n", algo, what.c_str(), od, ad, s * 1e3, 1.0 / s);
 }
@@ -76,8 +116,10 @@ void row(const char* algo, const std::string& what, int od, int ad, double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
+  for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--quick") quick = true;
+    else if (std::string(argv[i]) == "--only" && i + 1 < argc) only = argv[++i];
+  }
   std::printf("# siglab algorithms bench (1 thread, thread CPU time)\n");
   std::printf("%-5s %-38s %-6s %10s %10s\n", "algo", "setting", "obs/act", "ms/update", "updates/s");
   const int dims[][2] = {{2, 2}, {42, 7}};  // Navigation, Lift
@@ -89,9 +131,12 @@ int main(int argc, char** argv) {
       algorithms::SacConfig sc;
       sc.hidden = hidden;
       Windows one(256, 1, od, ad);
-      algorithms::Sac sac(sc, od, ad, 1);
-      row("sac", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { sac.update(one.view, nullptr, t++); }, 0.5));
+      if (wanted("sac") || wanted("gqe")) {
+        algorithms::Sac sac(sc, od, ad, 1);
+        row("sac", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { sac.update(one.view, nullptr, t++); }, 0.5));
+      }
       for (uint32_t n : {8u, 16u, 32u}) {
+        if (!wanted("gqe")) break;
         algorithms::GqeConfig gc;
         gc.sac = sc;
         gc.n = n;
@@ -99,15 +144,26 @@ int main(int argc, char** argv) {
         Windows w(256, n, od, ad);
         row("gqe", "batch 256 x n " + std::to_string(n) + ", hidden " + h, od, ad,
             seconds_per_call([&] { gqe.update(w.view, nullptr, t++); }, 0.5));
+        if (n != 32) continue;
+        for (const std::size_t stored : {std::size_t{100000}, std::size_t{5000}}) {
+          BufferWindows bw(256, n, od, ad, stored);
+          char what[64];
+          std::snprintf(what, sizeof what, "n 32, buffer %zuk (%.0f%% valid), %s", stored / 1000,
+                        100 * bw.valid_share, h.c_str());
+          row("gqe", what, od, ad, seconds_per_call([&] { gqe.update(bw.view, nullptr, t++); }, 0.5));
+        }
       }
-      algorithms::OefdConfig oc;
-      oc.td3.hidden = hidden;
-      algorithms::Oefd oefd(oc, od, ad, 1);
-      Windows demos(128, 1, od, ad);
-      row("oefd", "batch 256 + demos 128, hidden " + h, od, ad,
-          seconds_per_call([&] { oefd.update(one.view, &demos.view, t++); }, 0.5));
+      if (wanted("oefd")) {
+        algorithms::OefdConfig oc;
+        oc.td3.hidden = hidden;
+        algorithms::Oefd oefd(oc, od, ad, 1);
+        Windows demos(128, 1, od, ad);
+        row("oefd", "batch 256 + demos 128, hidden " + h, od, ad,
+            seconds_per_call([&] { oefd.update(one.view, &demos.view, t++); }, 0.5));
+      }
     }
     for (const uint32_t batch : {1024u, 256u}) {
+      if (!wanted("cql")) break;
       algorithms::CqlConfig cc;  // hidden 32/32, N = 10
       cc.sac.batch_size = batch;
       algorithms::Cql cql(cc, od, ad, 1);

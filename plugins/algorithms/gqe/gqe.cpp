@@ -43,12 +43,14 @@ sdk::AlgorithmInfo Gqe::info() const {
 
 void Gqe::compute_target(const siglab_batch& b) {
   const int rows = static_cast<int>(b.n * b.seq_len);
-  // The soft value of every step's next state. Invalid steps (zeros) are computed too and
-  // ignored by the target: simpler than gathering the valid ones, at the cost of their share.
-  soft_values(nn::batch_view(b.next_obs, obs_dim_, rows));
+  // The soft value of each distinct next state of a valid step, once (bootstrap_rows.hpp); the
+  // invalid steps after a window's end are never read by the target and get 0.
+  bootstrap_.gather(b);
+  if (bootstrap_.count() > 0) soft_values(bootstrap_.states());
+  bootstrap_.scatter(next_value_.data(), row_values_);
   y_.resize(1, static_cast<int>(b.n));
   const auto span_of = [rows](const auto* p) { return std::span(p, static_cast<std::size_t>(rows)); };
-  rl::lambda_return_target(span_of(b.reward), span_of(b.mask), span_of(b.valid), span_of(next_value_.data()),
+  rl::lambda_return_target(span_of(b.reward), span_of(b.mask), span_of(b.valid), span_of(row_values_.data()),
                            config_.mcac ? span_of(b.mc_return) : std::span<const float>{}, b.seq_len,
                            rl::LambdaOptions{config_.gamma, gqe_.lambda, config_.mcac}, {y_.data(), b.n});
 }

@@ -1,10 +1,12 @@
 // GQE: SAC with a lambda-return critic target (algorithms.md, "GQE"). The host hands it windows
 // of n consecutive steps of one stored trajectory (info().seq_len = n; real and imagined alike),
-// every step's soft value V(s'_k) = min_i Qbar_i(s'_k, a') - alpha log pi(a'|s'_k), a' ~ pi(s'_k)
-// is bootstrapped, and the target is rl::lambda_return_target over the window (MCAC: its first
-// step's Monte Carlo return bounds it). Critics and actor train on the window's first step, as SAC.
+// every valid step's soft value V(s'_k) = min_i Qbar_i(s'_k, a') - alpha log pi(a'|s'_k),
+// a' ~ pi(s'_k), is bootstrapped (once per distinct next state: overlapping windows share it),
+// and the target is rl::lambda_return_target over the window (MCAC: its first step's Monte Carlo
+// return bounds it). Critics and actor train on the window's first step, as SAC.
 #pragma once
 
+#include "bootstrap_rows.hpp"
 #include "sac.hpp"
 
 namespace siglab::algorithms {
@@ -33,12 +35,16 @@ class Gqe final : public Sac {
   void compute_target(const siglab_batch& batch) override;
 
   const GqeConfig& gqe_config() const { return gqe_; }
+  // Next states the last compute_target evaluated (the distinct ones of valid steps).
+  int evaluated_states() const { return bootstrap_.count(); }
 
  protected:
   const char* name_of() const override { return name; }
 
  private:
   GqeConfig gqe_;
+  BootstrapRows bootstrap_;
+  std::vector<float> row_values_;  // the bootstrap value of every batch row
 };
 
 }  // namespace siglab::algorithms

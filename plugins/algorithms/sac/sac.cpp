@@ -4,6 +4,7 @@
 #include "nn/param_ops.hpp"
 #include "rl/targets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -135,10 +136,20 @@ void Sac::sample_policy(nn::MlpWorkspace& ws, ConstMatMap obs, nn::TanhGaussian&
 }
 
 void Sac::soft_values(ConstMatMap next_obs) {
-  // a' ~ pi(s') with the current actor, then the soft value of the target critics.
-  sample_policy(actor_ws_, next_obs, head_);
-  next_value_.resize(1, static_cast<int>(next_obs.cols()));
-  next_value_.map() = critics_.target_min(next_obs, head_.action()) - alpha_ * head_.log_prob();
+  // a' ~ pi(s') with the current actor, then the soft value of the target critics. In chunks of
+  // columns: GQE asks for thousands, whose 256-wide activations would no longer fit in L2 (the
+  // products then wait on memory); the noise is drawn column by column either way, so chunking
+  // changes no draw.
+  constexpr int kChunk = 256;
+  const int cols = static_cast<int>(next_obs.cols());
+  next_value_.resize(1, cols);
+  for (int first = 0; first < cols; first += kChunk) {
+    const int n = std::min(kChunk, cols - first);
+    const ConstMatMap obs = nn::map_of(next_obs.data() + std::size_t(first) * next_obs.outerStride(),
+                                       static_cast<int>(next_obs.rows()), n, static_cast<int>(next_obs.outerStride()));
+    sample_policy(actor_ws_, obs, head_);
+    next_value_.map().middleCols(first, n) = critics_.target_min(obs, head_.action()) - alpha_ * head_.log_prob();
+  }
 }
 
 void Sac::compute_target(const siglab_batch& b) {

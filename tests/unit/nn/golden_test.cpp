@@ -106,17 +106,17 @@ TEST_CASE("golden scalars: GQE on windows of 8 from a replay buffer", "[golden][
   const test::WindowBatch w(64, 8, kObs, kAct, 6);
   test::check_golden(run(gqe, log, w.view, nullptr), {
       {"alpha", 0.200000003},
-      {"entropy", 1.3217403},
-      {"loss/actor", -0.354484534},
-      {"loss/critic", 1.46115047},
-      {"q/mean", 0.127340682},
+      {"entropy", 1.28524827},
+      {"loss/actor", -0.351394235},
+      {"loss/critic", 1.45645201},
+      {"q/mean", 0.127037123},
       {"sum alpha", 1.20000002},
-      {"sum entropy", 7.98278843},
-      {"sum loss/actor", -2.09829541},
-      {"sum loss/critic", 8.90806586},
-      {"sum q/mean", 0.719001811},
-      {"probe action sum", 0.912376383},
-      {"probe q1 sum", 0.40284276},
+      {"sum entropy", 7.86009345},
+      {"sum loss/actor", -2.07629821},
+      {"sum loss/critic", 8.81717795},
+      {"sum q/mean", 0.718428552},
+      {"probe action sum", 0.923555566},
+      {"probe q1 sum", 0.400946259},
   });
 }
 

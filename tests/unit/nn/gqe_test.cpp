@@ -97,3 +97,44 @@ TEST_CASE("GQE config: schema defaults are the built-in ones; n and lambda are c
   }
   CHECK_THROWS_AS(algorithms::SacConfig::from_json({{"n", 4}}), sdk::Error);
 }
+
+TEST_CASE("GQE evaluates each distinct next state of a valid step once; repeated windows get one target", "[gqe]") {
+  const GqeConfig c = small_config(8);
+  Gqe gqe(c, 3, 2, 5);
+  test::WindowBatch w(16, 8, 3, 2, 6);
+  // Brute force: the distinct next states of valid steps.
+  std::vector<std::vector<float>> distinct;
+  for (std::size_t r = 0; r < std::size_t{16} * 8; ++r) {
+    if (!w.view.valid[r]) continue;
+    std::vector<float> s(w.view.next_obs + r * 3, w.view.next_obs + r * 3 + 3);
+    if (std::find(distinct.begin(), distinct.end(), s) == distinct.end()) distinct.push_back(s);
+  }
+  gqe.compute_target(w.view);
+  CHECK(gqe.evaluated_states() == static_cast<int>(distinct.size()));
+  CHECK(gqe.evaluated_states() < 16 * 8);
+
+  // Window 1 a copy of window 0: it shares window 0's sampled values, so its target is the same.
+  rl::BatchStorage& s = w.storage;
+  const auto copy_window = [](std::vector<float>& v, std::size_t width) {
+    std::copy_n(v.begin(), 8 * width, v.begin() + 8 * width);
+  };
+  copy_window(s.obs, 3);
+  copy_window(s.act, 2);
+  copy_window(s.reward, 1);
+  copy_window(s.next_obs, 3);
+  copy_window(s.mask, 1);
+  copy_window(s.mc_return, 1);
+  std::copy_n(s.valid.begin(), 8, s.valid.begin() + 8);
+  const siglab_batch v = s.view();
+  gqe.compute_target(v);
+  CHECK(gqe.target()(0, 1) == gqe.target()(0, 0));
+
+  // What an invalid step holds is never read: NaN there changes no target.
+  Gqe before(c, 3, 2, 5), after(c, 3, 2, 5);
+  before.compute_target(v);
+  for (std::size_t r = 0; r < std::size_t{16} * 8; ++r)
+    if (!v.valid[r]) s.next_obs[r * 3] = std::numeric_limits<float>::quiet_NaN();
+  after.compute_target(v);
+  CHECK(after.evaluated_states() == before.evaluated_states());
+  for (int i = 0; i < 16; ++i) CHECK(after.target()(0, i) == before.target()(0, i));
+}
