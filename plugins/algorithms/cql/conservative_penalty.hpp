@@ -20,10 +20,19 @@ struct PenaltyInput {
   nn::ConstMatMap offset;  // (1 x 3Nn)
   int n;                   // states
   int samples;             // N
+  // States per forward/backward pass: their (3N + 1) columns are gathered and passed through the
+  // critic together, so its 3N x n-column activations never have to leave the cache at once.
+  int chunk_states = 32;
+};
+
+// Scratch of conservative_penalty, reused between calls (no allocation in steady state).
+struct PenaltyScratch {
+  nn::QWorkspace ws;
+  nn::Tensor obs, act, dq;  // one chunk's columns and its dL/dQ
 };
 
 // The term's value; adds weight * its gradients to q's parameter gradients (accumulate).
-double conservative_penalty(nn::QFunction& q, nn::QWorkspace& ws, const PenaltyInput& in, float weight,
-                            float temperature, nn::Tensor& dq);
+double conservative_penalty(nn::QFunction& q, PenaltyScratch& scratch, const PenaltyInput& in, float weight,
+                            float temperature);
 
 }  // namespace siglab::algorithms

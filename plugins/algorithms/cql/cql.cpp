@@ -1,5 +1,6 @@
 #include "cql.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -83,10 +84,18 @@ void Cql::build_input(const siglab_batch& b) {
   tiled_.resize(obs_dim_, block);
   for (int r = 0; r < N; ++r) tiled_.map().middleCols(r * n, n) = s_next;
   const nn::ConstMatMap at_s = nn::map_of(static_cast<const float*>(obs_.data()) + std::size_t(block) * obs_.ld(), obs_dim_, block, obs_.ld());
+  // In chunks of columns, like Sac::soft_values (the noise is drawn column by column either way).
+  constexpr int kChunk = 1024;
   for (int blk = 1; blk <= 2; ++blk) {
-    sample_policy(policy_ws_, blk == 1 ? at_s : tiled_.cmap(), policy_head_);
-    act.middleCols(blk * block, block) = policy_head_.action();
-    offset.middleCols(blk * block, block) = -policy_head_.log_prob();
+    const nn::ConstMatMap states = blk == 1 ? at_s : tiled_.cmap();
+    for (int first = 0; first < block; first += kChunk) {
+      const int m = std::min(kChunk, block - first);
+      sample_policy(policy_ws_, nn::map_of(states.data() + std::size_t(first) * states.outerStride(), obs_dim_, m,
+                                           static_cast<int>(states.outerStride())),
+                    policy_head_);
+      act.middleCols(blk * block + first, m) = policy_head_.action();
+      offset.middleCols(blk * block + first, m) = -policy_head_.log_prob();
+    }
   }
 }
 
@@ -95,7 +104,7 @@ double Cql::critic_penalty(const siglab_batch& b) {
   build_input(b);
   const PenaltyInput in{obs_.cmap(), act_.cmap(), offset_.cmap(), static_cast<int>(b.n), static_cast<int>(cql_.samples)};
   double total = 0.0;
-  for (int i = 0; i < 2; ++i) total += conservative_penalty(critic(i), penalty_ws_, in, cql_.weight, cql_.temperature, dq_);
+  for (int i = 0; i < 2; ++i) total += conservative_penalty(critic(i), penalty_, in, cql_.weight, cql_.temperature);
   host_.report("loss/cql", total);
   return total;
 }

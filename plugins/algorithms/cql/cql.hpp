@@ -47,8 +47,8 @@ class Cql final : public Sac {
   CqlConfig cql_;
   nn::MlpWorkspace policy_ws_;
   nn::TanhGaussian policy_head_;
-  nn::QWorkspace penalty_ws_;
-  nn::Tensor tiled_, obs_, act_, offset_, dq_;
+  PenaltyScratch penalty_;
+  nn::Tensor tiled_, obs_, act_, offset_;
 };
 
 }  // namespace siglab::algorithms

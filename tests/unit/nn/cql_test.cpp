@@ -20,8 +20,8 @@ struct TinyPenalty {
   static constexpr int n = 3, N = 2, k = 3 * N, cols = (k + 1) * n;
   nn::QFunction q{2, 1, {4}};
   nn::Tensor obs{2, cols}, act{1, cols}, offset{1, k * n};
-  nn::QWorkspace ws;
-  nn::Tensor dq;
+  algorithms::PenaltyScratch scratch;
+  int chunk_states = 2;  // chunks of 2, 1 states: a partial last chunk
 
   TinyPenalty() {
     sdk::Rng rng(3);
@@ -30,10 +30,10 @@ struct TinyPenalty {
     test::fill_normal(act.map(), rng, 0.5);
     test::fill_normal(offset.map(), rng);
   }
-  algorithms::PenaltyInput input() const { return {obs.cmap(), act.cmap(), offset.cmap(), n, N}; }
+  algorithms::PenaltyInput input() const { return {obs.cmap(), act.cmap(), offset.cmap(), n, N, chunk_states}; }
   double value(float weight, float temperature) {
     for (float& g : q.net().grads()) g = 0.0f;
-    return algorithms::conservative_penalty(q, ws, input(), weight, temperature, dq);
+    return algorithms::conservative_penalty(q, scratch, input(), weight, temperature);
   }
   // The same term, one column at a time, in long double.
   long double direct(float weight, float temperature) {
@@ -62,11 +62,14 @@ CqlConfig small_config(float weight) {
 
 }  // namespace
 
-TEST_CASE("the CQL term equals a direct logsumexp computation on a tiny network", "[cql]") {
+TEST_CASE("the CQL term equals a direct logsumexp computation on a tiny network, in chunks of any size", "[cql]") {
   TinyPenalty p;
-  for (const float temperature : {1.0f, 0.5f}) {
-    INFO("temperature " << temperature);
-    CHECK(p.value(2.0f, temperature) == Approx(static_cast<double>(p.direct(2.0f, temperature))).epsilon(1e-5));
+  for (const int chunk : {1, 2, 3}) {
+    p.chunk_states = chunk;
+    for (const float temperature : {1.0f, 0.5f}) {
+      INFO("temperature " << temperature << ", chunks of " << chunk << " states");
+      CHECK(p.value(2.0f, temperature) == Approx(static_cast<double>(p.direct(2.0f, temperature))).epsilon(1e-5));
+    }
   }
 }
 
