@@ -1,15 +1,16 @@
-// SAC alone vs SAC + SIG: wall time per timestep of the learning work at Lift's dimensions (obs 42,
-// act 7, horizon 50), on synthetic transitions, without an environment (Lift is not built yet and
-// the env's cost is the same on both sides). Per timestep:
+// SAC alone vs SAC + SIG: time per timestep of the learning work at Lift's dimensions (obs 42,
+// act 7, horizon 50) or Navigation's (obs 2, act 2, horizon 100), on synthetic transitions,
+// without an environment (the env's cost is the same on both sides). Per timestep:
 //   SAC        one update on 256 transitions
-//   SAC + SIG  the same update + one SSG update on 256 real transitions
+//   SAC + SIG  the same update + one SSG update on 256 real transitions every train_every
+//              timesteps (SIG's option; 1, the paper's, by default), its time divided by it
 //              + imagination: B trajectories of H steps every B timesteps (policy = the SAC actor,
 //                stochastic), its time divided by B
-// H = 50 is the longest imagination SII can ask for (H_sig = h_env at L_ssg = 0), H = 25 the
-// value at L_ssg = l0/2. Each phase is timed in thread CPU time (robust on a shared machine, where
+// H = h_env is the longest imagination SII can ask for (H_sig = h_env at L_ssg = 0), H = h_env/2
+// the value at L_ssg = l0/2. Each phase is timed in thread CPU time (robust on a shared machine, where
 // wall time also counts the waits for a core) and in wall time; the table's ms are CPU ms.
 //
-//   siglab_sig_bench [timesteps=300] [rounds=3]
+//   siglab_sig_bench [timesteps=300] [rounds=3] [lift|navigation] [train_every=1]
 #include "imagination.hpp"
 #include "reward_filter.hpp"
 #include "sac.hpp"
@@ -21,6 +22,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <ctime>
 #include <vector>
 
@@ -29,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr int kObs = 42, kAct = 7;
+int kObs = 42, kAct = 7;
 constexpr uint32_t kBatch = 256;
 
 struct Data {
@@ -99,6 +101,10 @@ struct CountingSink {
 int main(int argc, char** argv) {
   const int timesteps = argc > 1 ? std::atoi(argv[1]) : 300;
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
+  const bool navigation = argc > 3 && std::string(argv[3]) == "navigation";
+  const int train_every = argc > 4 ? std::max(1, std::atoi(argv[4])) : 1;
+  if (navigation) kObs = kAct = 2;
+  const uint32_t h_env = navigation ? 100 : 50;
   sdk::Rng rng(1);
   const Data data = synthetic(rng);
   const siglab_batch batch = data.batch();
@@ -106,9 +112,11 @@ int main(int argc, char** argv) {
   algorithms::Sac sac(algorithms::SacConfig{}, kObs, kAct, 2);
   sdk::Rng init(3);
   sig::Ssg ssg(sig::SsgOptions{}, kObs, kAct, init);
-  // Lift's levels: -1 (not lifted), 0 (lifted, terminal). eps0 is widened so that the untrained
-  // RIM's predictions count as certain and every trajectory runs its full H steps (worst case).
-  const sig::RewardFilter filter({-1.0f, 0.0f}, {0, 1}, 1e9f);
+  // Lift's levels: -1 (not lifted), 0 (lifted, terminal); Navigation's -100 (collision), -1, 0
+  // (goal), the first and last terminal. eps0 is widened so that the untrained RIM's predictions
+  // count as certain and every trajectory runs its full H steps (worst case).
+  const sig::RewardFilter filter = navigation ? sig::RewardFilter({-100.0f, -1.0f, 0.0f}, {1, 0, 1}, 1e9f)
+                                              : sig::RewardFilter({-1.0f, 0.0f}, {0, 1}, 1e9f);
   sig::Imaginer imaginer(kObs, kAct, sig::UncertainPolicy::discard);
   SacPolicy policy{&sac};
   const siglab_policy p = policy.c_api();
@@ -121,11 +129,12 @@ int main(int argc, char** argv) {
     ssg.update(batch);
   }
 
-  std::printf("SAC vs SAC + SIG per timestep, obs %d, act %d, batch %u, nets 256x256 (SSG: three Linear layers)\n",
-              kObs, kAct, kBatch);
+  std::printf("SAC vs SAC + SIG per timestep, %s: obs %d, act %d, batch %u, nets 256x256 (SSG: three Linear "
+              "layers), SSG trained every %d timestep(s)\n",
+              navigation ? "navigation" : "lift", kObs, kAct, kBatch, train_every);
   std::printf("%-6s %-4s %-4s %10s %10s %11s %11s %6s %10s\n", "round", "H", "B", "sac_ms", "ssg_ms", "imagine_ms",
               "sac+sig_ms", "ratio", "wall_ratio");
-  const uint32_t horizons[] = {50, 25};
+  const uint32_t horizons[] = {h_env, h_env / 2};
   const uint32_t batches[] = {1, 10, 50};
   for (int r = 0; r < rounds; ++r) {
     for (uint32_t h : horizons) {
@@ -134,7 +143,7 @@ int main(int argc, char** argv) {
         for (int t = 0; t < timesteps; ++t) sac.update(batch, nullptr, t);
         const double sac_s = m.cpu_s() / timesteps, sac_w = m.wall_s() / timesteps;
         m = Mark();
-        for (int t = 0; t < timesteps; ++t) ssg.update(batch);
+        for (int t = 0; t < timesteps; t += train_every) ssg.update(batch);
         const double ssg_s = m.cpu_s() / timesteps, ssg_w = m.wall_s() / timesteps;
         // Imagination: timesteps/B rounds of B trajectories (at least one round).
         const int calls = std::max(1, timesteps / int(b));

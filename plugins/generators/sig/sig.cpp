@@ -57,7 +57,10 @@ Sig::Sig(const SigConfig& config, const sdk::EnvSpec& spec, uint64_t seed, const
   imaginer_.set_bounds(spec.obs_low, spec.obs_high, config.obs_bounds);
 }
 
-void Sig::train(const sdk::Sampler& real, int64_t /*timestep*/) {
+void Sig::train(const sdk::Sampler& real, int64_t timestep) {
+  // Every train_every timesteps (by the timestep itself, so a resumed run skips the same ones);
+  // the first call always trains, so l0 and the imagination horizon exist from the start.
+  if (updates_ > 0 && timestep % config_.train_every != 0) return;
   // l0 is measured on distinct transitions: a batch drawn with replacement from the few hundred
   // the buffer holds at the first update would repeat a third of its rows.
   const siglab_batch drawn = updates_ == 0 ? real.sample_distinct(config_.batch_size) : real.sample(config_.batch_size);

@@ -12,7 +12,8 @@ const char* const kSigConfigSchema = R"json({
     "sim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of SIM f(s,a)"},
     "avm_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of AVM g(s,s')"},
     "rim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of RIM h(s')"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "real transitions per SSG update (one update per timestep)"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "real transitions per SSG update"},
+    "train_every": {"type": "integer", "default": 1, "minimum": 1, "description": "one SSG update every k timesteps (1: every timestep, the paper); SII sees one loss per update, so k_consecutive and loss_window then count updates, and the held-out counts are per update"},
     "avm": {"type": "boolean", "default": true, "description": "false: the w/o AVM ablation (L_SA = L_S)"},
     "standardize_delta": {"type": "boolean", "default": true, "description": "SIM's net predicts s' - s in units of its running mean/std (a fixed affine map inside f; the losses are unchanged)"},
     "std_floor": {"type": "number", "default": 0.001, "minimum": 0, "description": "smallest std the running input standardiser divides by"},
@@ -41,6 +42,7 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   c.avm_lr = r.get("avm_lr", c.avm_lr);
   c.rim_lr = r.get("rim_lr", c.rim_lr);
   c.batch_size = r.get("batch_size", c.batch_size);
+  c.train_every = r.get("train_every", c.train_every);
   c.use_avm = r.get("avm", c.use_avm);
   c.std_floor = r.get("std_floor", c.std_floor);
   c.standardize_delta = r.get("standardize_delta", c.standardize_delta);
@@ -63,6 +65,7 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   c.imagine_batch = r.get("imagine_batch", c.imagine_batch);
   r.require(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0, "learning rates must be >= 0");
   r.require(c.batch_size >= 1, "batch_size must be >= 1");
+  r.require(c.train_every >= 1, "train_every must be >= 1");
   r.require(c.std_floor >= 0, "std_floor must be >= 0");
   r.require(c.eps0 >= 0, "eps0 must be >= 0");
   r.require(c.rim_confidence >= 0 && c.rim_confidence <= 1, "rim_confidence must be in [0, 1]");

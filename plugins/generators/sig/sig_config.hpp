@@ -29,7 +29,10 @@ struct SigConfig {
   // (paper, appendix A) read as three Linear layers, in -> 256 -> 256 -> out, like the SAC nets.
   std::vector<int> hidden{256, 256};
   float sim_lr = 3e-4f, avm_lr = 3e-4f, rim_lr = 3e-4f;
-  uint32_t batch_size = 256;  // real transitions per SSG update, one update per timestep
+  uint32_t batch_size = 256;  // real transitions per SSG update
+  // One SSG update every train_every timesteps (1: every timestep, the paper). SII then sees one
+  // L_ssg per update, so k_consecutive and loss_window count updates, not timesteps.
+  uint32_t train_every = 1;
   bool use_avm = true;        // false: the "w/o AVM" ablation, L_SA = L_S
   float std_floor = 1e-3f;    // smallest std the input standardiser divides by
   bool standardize_delta = true;  // SIM's output in units of the running std of s' - s (ssg.hpp)

@@ -58,7 +58,10 @@ TEST_CASE("the schema's defaults are the paper's values and from_json refuses ba
   const auto schema = nlohmann::json::parse(sig::kSigConfigSchema);
   CHECK(schema["properties"]["eps0"]["default"] == 0.01);
   CHECK(schema["properties"]["k_consecutive"]["default"] == 1000);
-  CHECK(schema["properties"].size() == 22);
+  CHECK(schema["properties"].size() == 23);
+  CHECK(c.train_every == 1);
+  CHECK(sig::SigConfig::from_json({{"train_every", 4}}).train_every == 4);
+  CHECK_THROWS_WITH(sig::SigConfig::from_json({{"train_every", 0}}), Catch::Contains("train_every"));
   // RIM: the levels classifier by default (docs/results.md measured why), the paper's l1 on request.
   CHECK(c.rim == sig::RimKind::levels);
   CHECK(c.rim_confidence == 0.9f);
@@ -114,6 +117,20 @@ TEST_CASE("train, advise and imagine as the trainer calls them", "[sig][generato
   CHECK(gen.totals().transitions == 3 * int64_t(a.horizon));
   CHECK(host.scalars["sig/imagined_transitions"] == std::vector<double>{0, 0, 3.0 * a.horizon});
   CHECK(host.scalars["sig/rejected_uncertain"] == std::vector<double>{0, 0, 0});
+}
+
+TEST_CASE("train_every k: one SSG update every k timesteps, the first call always", "[sig][generator]") {
+  test::RecordingHost host;
+  sig::SigConfig c = small_config();
+  c.train_every = 4;
+  sig::Sig gen(c, task_spec(), 5, &host.host);
+  test::FakeReplay data = linear_data();
+  const siglab_sampler sampler = data.c_api();
+  for (int t = 1; t <= 20; ++t) gen.train(sdk::Sampler(&sampler), t);
+  // Timestep 1 (the first call), then 4, 8, 12, 16, 20.
+  CHECK(host.scalars["sig/l_ssg"].size() == 6);
+  CHECK(host.events.size() == 1);
+  CHECK(gen.sii().l0().has_value());
 }
 
 TEST_CASE("save_state/load_state restore the generator, a foreign state is refused", "[sig][generator]") {
