@@ -1,7 +1,7 @@
-// siglab_algorithms_bench: the update rate of the five algorithm classes at the spec's defaults
+// siglab_algorithms_bench: the update rate of the algorithm classes at the spec's defaults
 // and at the sizes the Navigation curves use (docs/results.md); prints figures, asserts nothing.
 //
-//   siglab_algorithms_bench [--quick] [--only ALGO]     (ALGO: sac, gqe, oefd or cql)
+//   siglab_algorithms_bench [--quick] [--only ALGO]     (ALGO: sac, td3, gqe, oefd or cql)
 //
 // One thread, CPU time of this thread (a loaded machine slows the wall clock, not this figure
 // much; run it on an idle one anyway). Synthetic batches: windows are all valid (the GQE worst
@@ -134,6 +134,16 @@ int main(int argc, char** argv) {
       if (wanted("sac") || wanted("gqe")) {
         algorithms::Sac sac(sc, od, ad, 1);
         row("sac", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { sac.update(one.view, nullptr, t++); }, 0.5));
+        // Acting on one observation, as the trainer does once per env step (and per imagined step).
+        std::vector<float> action(static_cast<std::size_t>(ad));
+        row("sac", "act on 1 observation, hidden " + h, od, ad,
+            seconds_per_call([&] { sac.act(one.obs.data(), 1, false, action.data()); }, 0.2));
+      }
+      if (wanted("td3")) {
+        algorithms::Td3Config tc;
+        tc.hidden = hidden;
+        algorithms::Td3 td3(tc, od, ad, 1);
+        row("td3", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { td3.update(one.view, nullptr, t++); }, 0.5));
       }
       for (uint32_t n : {8u, 16u, 32u}) {
         if (!wanted("gqe")) break;

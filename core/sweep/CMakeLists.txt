@@ -1,5 +1,6 @@
 # siglab_sweep: sweep files -> grid cells -> manifest; the local worker pool and the Slurm
 # job-array launcher that both run `siglab run --manifest M --index I`, one cell per process.
-add_library(siglab_sweep STATIC local_runner.cpp manifest.cpp run_key.cpp slurm_script.cpp sweep_file.cpp)
+add_library(siglab_sweep STATIC cost_estimate.cpp local_runner.cpp manifest.cpp run_key.cpp slurm_script.cpp
+            sweep_file.cpp)
 target_include_directories(siglab_sweep PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(siglab_sweep PUBLIC siglab_run siglab_db nlohmann_json::nlohmann_json)

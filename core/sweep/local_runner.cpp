@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -185,12 +186,16 @@ LocalReport run_local(const std::vector<Cell>& cells, const LocalOptions& o,
       progress();
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    rusage usage{};
+    const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
     if (pid > 0) {
       const auto it = running.find(pid);
       if (it == running.end()) continue;  // not one of ours
       const Worker w = it->second;
       running.erase(it);
+      // The worker's CPU time (user + system, its own children included), whatever its outcome.
+      report.cpu_seconds += double(usage.ru_utime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec) +
+                            double(usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_stime.tv_usec);
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
         ++report.finished;
       } else if (!(stopping && WIFEXITED(status) && WEXITSTATUS(status) == 130)) {

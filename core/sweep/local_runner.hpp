@@ -37,6 +37,7 @@ struct Failure {
 struct LocalReport {
   size_t total = 0, skipped = 0, finished = 0, failed = 0;
   bool interrupted = false;  // *stop was set: running workers got SIGTERM, no new ones started
+  double cpu_seconds = 0;    // CPU time the workers this call started took (rusage of each)
   std::vector<Failure> failures;
 };
 

@@ -6,6 +6,7 @@ add_custom_target(siglab_build_info
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_executable(siglab main.cpp cli_common.cpp cmd_plugins.cpp cmd_run.cpp run_signals.cpp cmd_query.cpp cmd_demo.cpp cmd_render.cpp
                scene_svg.cpp cmd_merge.cpp cmd_sweep.cpp cmd_sweep_run.cpp cmd_sweep_slurm.cpp cmd_report.cpp progress.cpp
+               sweep_estimate.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(siglab siglab_build_info)
 target_link_libraries(siglab PRIVATE siglab_sweep siglab_report siglab_run siglab_db siglab_plugin CLI11::CLI11 SQLite::SQLite3)

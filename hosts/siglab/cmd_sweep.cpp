@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "sweep/manifest.hpp"
+#include "sweep_estimate.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -32,19 +33,29 @@ namespace {
 Command add_sweep_expand(CLI::App& sweep) {
   auto* cmd = sweep.add_subcommand("expand", "Expand a sweep file into a manifest (JSON lines, one cell each)");
   struct Options {
-    std::string sweep_file, out;
+    std::string sweep_file, out, costs;
+    bool estimate = false;
+    std::vector<std::string> plugin_dirs;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("sweep", o->sweep_file, "Sweep file (JSON): base config + axes")->required();
   cmd->add_option("--out", o->out, "Manifest file to write (default: standard output)");
+  cmd->add_flag("--estimate", o->estimate,
+                "Print each cell's estimated CPU time and the total instead of the manifest (still written with --out)");
+  cmd->add_option("--costs", o->costs, "With --estimate: a cost table (JSON) in place of the built-in one");
+  cmd->add_option("--plugin-dir", o->plugin_dirs, "With --estimate: also load plugins from here (repeatable)");
   return {cmd, [o] {
             try {
               const auto cells = sweep::expand_file(o->sweep_file);
-              if (o->out.empty()) {
-                for (const auto& c : cells) std::cout << sweep::manifest_line(c) << "\n";
-              } else {
+              if (!o->out.empty()) {
                 sweep::write_manifest(o->out, cells);
                 std::cerr << "siglab sweep: " << cells.size() << " cells -> " << o->out << "\n";
+              }
+              if (o->estimate) {
+                const auto costs = o->costs.empty() ? sweep::builtin_costs() : sweep::load_costs(o->costs);
+                print_estimate(cells, load_registry(o->plugin_dirs), costs, std::cout);
+              } else if (o->out.empty()) {
+                for (const auto& c : cells) std::cout << sweep::manifest_line(c) << "\n";
               }
               return kExitOk;
             } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
+#include "sweep/cost_estimate.hpp"
 #include "sweep/local_runner.hpp"
 #include "sweep/manifest.hpp"
 
@@ -89,6 +90,8 @@ int run_sweep(const Options& o) {
     std::printf("sweep: %zu cells: %zu finished now, %zu skipped (finished before), %zu failed%s\n", report.total,
                 report.finished, report.skipped, report.failed,
                 report.interrupted ? ", interrupted (rerun to continue)" : "");
+    std::printf("cpu: %s taken by this sweep's workers (%.4f CPU h; cells skipped as finished before not counted)\n",
+                sweep::format_cpu_time(report.cpu_seconds).c_str(), report.cpu_seconds / 3600);
     if (!report.failures.empty())
       std::printf("logs: %s/logs/<key>.log; rerun the same command to retry the failed cells\n", lo.db_dir.c_str());
   }

@@ -4,7 +4,7 @@ siglab_add_test(sweep_e2e_test
   SOURCES sweep_expand_test.cpp sweep_local_test.cpp merge_cli_test.cpp
   LABELS e2e TIMEOUT 600)
 target_link_libraries(sweep_e2e_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(sweep_e2e_test siglab siglab_pendulum siglab_random fixture_failing)
+add_dependencies(sweep_e2e_test siglab siglab_pendulum siglab_random siglab_sac fixture_failing)
 siglab_add_test(sweep_resume_test SOURCES sweep_resume_test.cpp LABELS e2e TIMEOUT 600)
 target_link_libraries(sweep_resume_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(sweep_resume_test siglab siglab_navigation siglab_sac siglab_sig)

@@ -30,6 +30,28 @@ TEST_CASE("sweep expand: one line per cell, the same keys every time", "[e2e][sw
   CHECK_THAT(r.out, Catch::Contains("cell generator=none switch=adaptive"));
 }
 
+TEST_CASE("sweep expand --estimate: each cell's CPU time from a cost table, what the plugins declare", "[e2e][sweep]") {
+  TempDir dir("sweep-estimate");
+  const auto sweep =
+      write_sweep(dir, nlohmann::json::parse(R"({"algorithm": ["random", {"name": "sac", "config": {"batch_size": 128}}]})"));
+  write_file(dir.file("costs.json"), R"({"machine": "e2e table", "update_ms": {"sac": {"256x256": 10}},
+                                         "batch": {"sac": 256}, "env_step_us": {"pendulum": 1000}})");
+  const auto r = run_siglab({"sweep", "expand", sweep, "--estimate", "--costs", dir.file("costs.json"), "--out",
+                             dir.file("m.jsonl")});
+  REQUIRE(r.exit_code == 0);
+  // sac: 2,000 updates at batch 128 (the config's, read by the plugin) of 5 ms; both cells: 2,000
+  // training steps and 3 evaluations of 2 episodes of pendulum's 200 steps, at 1 ms a step.
+  CHECK_THAT(r.out, Catch::Contains("cell 0: 3 CPU s"));
+  CHECK_THAT(r.out, Catch::Contains("cell 1: 13 CPU s"));
+  CHECK_THAT(r.out, Catch::Contains("estimated: 16 CPU s for 2 cells"));
+  CHECK_THAT(r.out, Catch::Contains("costs: e2e table"));
+  CHECK_THAT(r.out, !Catch::Contains("\"key\""));  // the manifest went to the file only
+  CHECK(manifest_keys(dir.file("m.jsonl")).size() == 2);
+  const auto missing = run_siglab({"sweep", "expand", sweep, "--estimate", "--costs", dir.file("none.json")});
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.out, Catch::Contains("none.json"));
+}
+
 TEST_CASE("run --manifest --index runs one cell and stores its key", "[e2e][sweep]") {
   TempDir dir("sweep-manifest");
   const auto sweep = write_sweep(dir, {{"seed", {7, 8}}});

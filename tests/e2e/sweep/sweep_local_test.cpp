@@ -62,6 +62,7 @@ TEST_CASE("a local sweep survives failing cells, and reruns skip the finished on
   const auto first = with({});
   CHECK(first.exit_code == 1);
   CHECK_THAT(first.out, Catch::Contains("6 cells: 2 finished now, 0 skipped (finished before), 4 failed"));
+  CHECK_THAT(first.out, Catch::Contains("taken by this sweep's workers"));
   CHECK_THAT(first.out, Catch::Contains("failed: cell 2 (algorithm={") && Catch::Contains("failing") &&
                             Catch::Contains("(exit 2)"));
   const auto keys = manifest_keys(dir.file("cells/manifest.jsonl"));
