@@ -2,6 +2,7 @@
 add_library(siglab_nn STATIC
   adam.cpp
   dense.cpp
+  gemm.cpp
   init.cpp
   mlp.cpp
   param_ops.cpp
