@@ -2,7 +2,6 @@
 add_library(siglab_nn STATIC
   adam.cpp
   dense.cpp
-  gemm.cpp
   init.cpp
   mlp.cpp
   param_ops.cpp
@@ -26,5 +25,3 @@ endif()
 # Threads running updates need a stack of a few MiB (the Linux default is 8 MiB). PUBLIC, because
 # every translation unit that instantiates these products must agree on it (one definition rule).
 target_compile_definitions(siglab_nn PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=2097152)
-# adam.cpp's single loop vectorises only without errno semantics for std::sqrt (the value is the same).
-set_source_files_properties(adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -1,7 +1,5 @@
 #include "nn/dense.hpp"
 
-#include "nn/gemm.hpp"
-
 namespace siglab::nn {
 
 namespace {
@@ -20,17 +18,17 @@ std::size_t Dense::size() const {
 }
 
 void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
-  if (!gemm_nn(weight(params), x, y, false)) y.noalias() = weight(params) * x;
+  y.noalias() = weight(params) * x;
   add_bias_activate(y, bias(params), act);
 }
 
 void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
                      MatMap* dx) const {
   if (mode == GradMode::overwrite) {
-    if (!gemm_nt(g, x, weight(grads), false)) weight(grads).noalias() = g * x.transpose();
+    weight(grads).noalias() = g * x.transpose();
     bias(grads) = g.rowwise().sum();
   } else if (mode == GradMode::accumulate) {
-    if (!gemm_nt(g, x, weight(grads), true)) weight(grads).noalias() += g * x.transpose();
+    weight(grads).noalias() += g * x.transpose();
     bias(grads) += g.rowwise().sum();
   }
   if (dx) dx->noalias() = weight(params).transpose() * g;
