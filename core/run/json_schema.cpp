@@ -1,6 +1,7 @@
 #include "run/json_schema.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace siglab::run {
 namespace {
@@ -43,6 +44,28 @@ std::string shown(const json& v) {
 
 std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
+// Whether the schema allows integers but not other numbers: such a value is read with an integer
+// get<>(), so it must fit in int64 before any cast (2^64-1 would wrap to -1, 1e20 is undefined).
+bool integer_only(const json& schema) {
+  const auto t = schema.find("type");
+  if (t == schema.end()) return false;
+  bool integer = false, number = false;
+  for (const auto& name : t->is_array() ? *t : json::array({*t})) {
+    integer = integer || name == "integer";
+    number = number || name == "number";
+  }
+  return integer && !number;
+}
+
+void check_int64_range(const json& value, const std::string& path) {
+  constexpr double kLimit = 9223372036854775808.0;  // 2^63
+  const bool too_big = value.is_number_unsigned()
+                           ? value.get<uint64_t>() > uint64_t(std::numeric_limits<int64_t>::max())
+                           : value.is_number_float() && (value.get<double>() >= kLimit || value.get<double>() < -kLimit);
+  if (too_big)
+    fail(path, shown(value) + " is out of range for an integer (at most 9223372036854775807, and the key's own maximum)");
+}
+
 }  // namespace
 
 json validate(const json& schema, const json& value, const std::string& path) {
@@ -65,6 +88,7 @@ json validate(const json& schema, const json& value, const std::string& path) {
   if (value.is_number()) {
     const double v = value.get<double>();
     if (!std::isfinite(v)) fail(path, "must be finite");
+    if (integer_only(schema)) check_int64_range(value, path);
     if (auto m = schema.find("minimum"); m != schema.end() && v < m->get<double>())
       fail(path, shown(value) + " is below the minimum " + m->dump());
     if (auto m = schema.find("maximum"); m != schema.end() && v > m->get<double>())
@@ -72,7 +96,7 @@ json validate(const json& schema, const json& value, const std::string& path) {
   }
 
   json out = value;
-  if (value.is_number_float() && schema.value("type", json()) == "integer") out = value.get<int64_t>();
+  if (value.is_number_float() && integer_only(schema)) out = value.get<int64_t>();
 
   if (value.is_array()) {
     if (auto items = schema.find("items"); items != schema.end())

@@ -1,6 +1,5 @@
 #include "run/run_config.hpp"
 
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -17,16 +16,16 @@ const json& run_config_schema() {
   return schema;
 }
 
-json load_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
+// A --set value is JSON when it parses as JSON and a plain string otherwise (name=sac), but a
+// number JSON cannot hold (1e400) is an error, not the string "1e400".
+json override_value(const std::string& assignment, const std::string& text) {
+  if (json::accept(text)) return parse_json_text(text, "--set " + assignment);
   try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw ConfigError(path + ": not valid JSON: " + e.what());
+    (void)parse_json_text(text, "--set " + assignment);
+  } catch (const ConfigError& e) {
+    if (std::string(e.what()).find("out of range") != std::string::npos) throw;
   }
+  return json(text);
 }
 
 void apply_override(json& config, const std::string& assignment) {
@@ -35,7 +34,7 @@ void apply_override(json& config, const std::string& assignment) {
     throw ConfigError("--set " + assignment + ": expected key=value, e.g. trainer.total_timesteps=2000");
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  json value = json::accept(text) ? json::parse(text) : json(text);
+  json value = override_value(assignment, text);
   json* node = &config;
   std::stringstream parts(key);
   std::string part, walked;
@@ -78,6 +77,8 @@ RunConfig resolve_run_config(const json& raw) {
   tc.eval_episodes = t.at("eval_episodes").get<int64_t>();
   tc.log_every = t.at("log_every").get<int64_t>();
   tc.checkpoint_every = t.value("checkpoint_every", int64_t{0});  // absent: see the schema
+  tc.divergence_factor = t.value("divergence_factor", tc.divergence_factor);  // absent: as checkpoint_every
+  tc.divergence_fails = t.value("divergence_fails", tc.divergence_fails);
   const json& s = t.at("schedule");
   tc.schedule = {s.at("mode").get<std::string>(), s.at("switch_at").get<int64_t>(), s.at("f_less").get<double>()};
   if (tc.schedule.mode == "adaptive" && !c.generator)

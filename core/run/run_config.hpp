@@ -4,6 +4,7 @@
 #pragma once
 
 #include "run/json_schema.hpp"
+#include "run/json_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,8 @@ struct TrainerConfig {
   int64_t eval_episodes = 0;
   int64_t log_every = 0;
   int64_t checkpoint_every = 0;  // 0: only when a stop (a signal) ends the run early
+  double divergence_factor = 10.0;  // see DivergenceWatch; 0 = off
+  bool divergence_fails = false;    // a divergence event also fails the run
   ScheduleConfig schedule;
 };
 
@@ -50,9 +53,6 @@ struct RunConfig {
 
 // The host's own schema (schemas/run-config.schema.json).
 const nlohmann::json& run_config_schema();
-
-// Reads and parses a JSON file; ConfigError("FILE: ...") if missing or malformed.
-nlohmann::json load_json_file(const std::string& path);
 
 // Applies "dotted.key=value" to config; value is parsed as JSON, else taken as a string.
 // Intermediate objects are created; ConfigError if the form is wrong or a path crosses a non-object.

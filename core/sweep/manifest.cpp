@@ -1,6 +1,7 @@
 #include "sweep/manifest.hpp"
 
 #include "run/json_schema.hpp"
+#include "run/json_text.hpp"
 #include "sweep/run_key.hpp"
 
 #include <filesystem>
@@ -16,7 +17,7 @@ using run::ConfigError;
 Cell parse_line(const std::string& text, const std::string& where) {
   Cell c;
   try {
-    const json j = json::parse(text);
+    const json j = run::parse_json_text(text, where);
     c.index = j.at("index").get<size_t>();
     c.key = j.at("key").get<std::string>();
     c.axes = j.at("axes");

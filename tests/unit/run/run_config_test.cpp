@@ -64,5 +64,5 @@ TEST_CASE("schedule rules: adaptive needs a generator, fixed needs a switch time
 }
 
 TEST_CASE("a missing or malformed file is named", "[config]") {
-  CHECK_THROWS_WITH(load_json_file("/nonexistent/x.json"), "/nonexistent/x.json: cannot open config file");
+  CHECK_THROWS_WITH(load_json_file("/nonexistent/x.json"), "/nonexistent/x.json: cannot open config file: no such file");
 }
