@@ -18,9 +18,26 @@ namespace {
 constexpr int kBusyTimeoutMs = 10000;
 
 int read_user_version(sqlite3* db, const std::string& path) {
-  detail::Stmt s(db, path, "PRAGMA user_version");
-  s.step();
-  return static_cast<int>(s.column_int64(0));
+  // The first read of the file: a file that is not SQLite at all is named as such here.
+  try {
+    detail::Stmt s(db, path, "PRAGMA user_version");
+    s.step();
+    return static_cast<int>(s.column_int64(0));
+  } catch (const DbError& e) {
+    if (e.sqlite_code() == SQLITE_NOTADB) throw DbError(path + ": not an SQLite database (so not a siglab one)", SQLITE_NOTADB);
+    throw;
+  }
+}
+
+// A file with tables but no siglab schema version is somebody else's database: it is refused
+// before anything (WAL mode, -wal/-shm files) touches it. A read-only open also refuses an empty
+// file, since there is nothing of siglab's to read in it.
+void refuse_foreign(sqlite3* db, const std::string& path, int version, OpenMode mode) {
+  if (version != 0) return;
+  detail::Stmt n(db, path, "SELECT count(*) FROM sqlite_schema WHERE name NOT LIKE 'sqlite_%'");
+  n.step();
+  if (n.column_int64(0) != 0) throw DbError(path + ": not a siglab database (it has tables but no siglab schema version)");
+  if (mode == OpenMode::ReadOnly) throw DbError(path + ": not a siglab database (it is empty)");
 }
 
 void refuse_if_newer(int version, const std::string& path) {
@@ -80,13 +97,7 @@ void migrate(sqlite3* db, const std::string& path) {
   try {
     int version = read_user_version(db, path);
     refuse_if_newer(version, path);
-    if (version == 0) {
-      detail::Stmt n(db, path, "SELECT count(*) FROM sqlite_schema WHERE name NOT LIKE 'sqlite_%'");
-      n.step();
-      if (n.column_int64(0) != 0) {
-        throw DbError(path + ": not a siglab database (it has tables but user_version 0)");
-      }
-    }
+    refuse_foreign(db, path, version, OpenMode::ReadWrite);  // again, now under the write lock
     for (const auto& m : detail::migrations()) {
       if (m.from < version) continue;
       detail::exec(db, path, m.sql());
@@ -103,6 +114,8 @@ void migrate(sqlite3* db, const std::string& path) {
 }  // namespace
 
 Database Database::open(const std::string& path, OpenMode mode) {
+  // SQLite would take "" as a private temporary database and lose everything at exit.
+  if (path.empty()) throw DbError("the database path is empty: give a file, e.g. --db runs.db");
   const int flags = mode == OpenMode::ReadOnly ? SQLITE_OPEN_READONLY
                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   sqlite3* raw = nullptr;
@@ -116,9 +129,14 @@ Database Database::open(const std::string& path, OpenMode mode) {
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
   d.exec("PRAGMA foreign_keys = ON");
-  // Before anything writes to the file: a newer siglab's database is left exactly as it is.
-  refuse_if_newer(d.schema_version(), path);
+  // Before anything writes to the file: a newer siglab's database, or somebody else's, is left
+  // exactly as it is.
+  const int version = d.schema_version();
+  refuse_if_newer(version, path);
+  refuse_foreign(raw, path, version, mode);
   if (mode == OpenMode::ReadOnly) return d;
+  if (sqlite3_db_readonly(raw, "main") == 1)
+    throw DbError(path + ": the file is read-only (see its permissions); siglab must write to it");
   ensure_wal(raw, path);
   // In WAL mode NORMAL survives application crashes; only a power loss can drop the last commits.
   d.exec("PRAGMA synchronous = NORMAL");

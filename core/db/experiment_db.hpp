@@ -14,10 +14,19 @@ struct sqlite3;
 
 namespace siglab::db {
 
-// Every failure names the database file and what SQLite said.
+// Every failure names the database file and what SQLite said. sqlite_code: SQLite's primary
+// result code where SQLite failed (0 for siglab's own refusals).
 class DbError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DbError(const std::string& message, int sqlite_code = 0)
+      : std::runtime_error(message), sqlite_code_(sqlite_code) {}
+  int sqlite_code() const { return sqlite_code_; }
+  // The storage failed (disk full, I/O error, a lock held too long, no memory, a damaged file),
+  // as opposed to a refusal of the input.
+  bool storage_failure() const;
+
+ private:
+  int sqlite_code_;
 };
 
 enum class OpenMode { ReadWrite, ReadOnly };
@@ -93,11 +102,23 @@ class RunWriter {
   void episode(int64_t timestep, int64_t env_steps, EpisodeKind kind, double ret, int64_t length,
                bool success);
   void timing(int64_t timestep, std::string_view phase, double seconds);  // wall-clock, kept apart
+  // A file locked by another writer is not a failure here: the rows stay buffered for the next
+  // flush (a warning says so once), until the lock has been held kMaxLockWaitSeconds.
   void flush(int64_t env_steps);
-  // Flushes, then where this run's rows stand (for a checkpoint); scalars_through is left 0.
+  // Flushes (waiting out a lock as above), then where this run's rows stand (for a checkpoint);
+  // scalars_through is left 0.
   RowMarks flush_marks(int64_t env_steps);
-  // Final status; flushes first. reason is stored for failed/interrupted runs.
+  // Final status; flushes first (waiting out a lock). reason is stored for failed/interrupted runs.
   void finish(RunStatus status, std::string_view reason, int64_t env_steps);
+  // finish() for the way out of a failure: never throws. When the buffered rows cannot be written
+  // (disk full, I/O error) they are dropped and the status alone is written, its reason saying
+  // so. Returns "" when everything was written, else what went wrong (and, if even the status
+  // could not be written, that too).
+  std::string finish_safely(RunStatus status, std::string_view reason, int64_t env_steps) noexcept;
+
+  // How long a flush waits for another connection's write lock before the run fails.
+  static constexpr double kMaxLockWaitSeconds = 600.0;
+  void set_lock_wait_limit(double seconds);  // tests: a shorter limit than kMaxLockWaitSeconds
   // Leaves the run's row as it is: nothing buffered is written, and destruction does not mark it
   // failed (a resume that was refused before it changed anything).
   void detach();

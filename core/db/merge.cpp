@@ -64,11 +64,14 @@ void check_source(const std::string& into, const std::string& source) {
   if (std::filesystem::equivalent(into, source, ec)) {
     throw DbError(source + ": is the merge target itself");
   }
-  // Opening read-only refuses a newer schema without touching the file.
+  // Opening read-only refuses a newer schema, or a file that is not siglab's, without touching it.
   const auto probe = Database::open(source, OpenMode::ReadOnly);
-  if (probe.schema_version() == 0) {
-    throw DbError(source + ": not a siglab database (user_version 0)");
-  }
+  // A damaged input is named before anything is copied, so the message does not blame the target.
+  detail::Stmt check(probe.handle(), probe.path(), "PRAGMA quick_check(3)");
+  std::string problems;
+  while (check.step())
+    if (const std::string line = check.column_text(0); line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+  if (!problems.empty()) throw DbError(source + ": damaged (quick_check: " + problems + "); nothing merged from it");
 }
 
 MergeStats copy_attached(sqlite3* db, const std::string& path) {
@@ -89,6 +92,13 @@ MergeStats copy_attached(sqlite3* db, const std::string& path) {
   const int64_t new_runs = exec_count(db, path,
       "INSERT INTO temp.merge_runs(src_id) SELECT run_id FROM src.runs "
       "WHERE run_uuid NOT IN (SELECT run_uuid FROM main.runs)");
+  // A finished cell is one result however often it was run: a second finished copy stays out.
+  // (Files from before sweeps, schema 1, have no run_key.)
+  if (columns(db, path, "src", "runs").count("run_key") != 0)
+    st.cells_present = exec_count(db, path,
+      "DELETE FROM temp.merge_runs WHERE src_id IN (SELECT s.run_id FROM src.runs s "
+      "WHERE s.status = 'finished' AND s.run_key IS NOT NULL AND EXISTS (SELECT 1 FROM main.runs r "
+      "WHERE r.run_key = s.run_key AND r.status = 'finished'))");
   {
     detail::Stmt total(db, path, "SELECT count(*) FROM src.runs");
     total.step();
@@ -141,7 +151,7 @@ MergeStats merge_file(Database& into, const std::string& source) {
     }
   } catch (const DbError& e) {
     sqlite3_exec(db, "DETACH DATABASE src", nullptr, nullptr, nullptr);
-    throw DbError(std::string(e.what()) + " (merging " + source + ")");
+    throw DbError(source + ": not merged into " + path + ": " + e.what());
   }
   detail::exec(db, path, "DETACH DATABASE src");
   return st;

@@ -13,11 +13,15 @@ namespace siglab::db {
 struct MergeStats {
   int64_t runs_added = 0;
   int64_t runs_present = 0;  // already in the target (same run_uuid): skipped with their rows
+  // Finished runs of a sweep cell (run_key) the target already holds finished: the same cell run
+  // again elsewhere (two sweep directories), skipped so that it does not count as a second seed.
+  int64_t cells_present = 0;
   int64_t scalar_points = 0, events = 0, episodes = 0, timings = 0;
 
   MergeStats& operator+=(const MergeStats& o) {
     runs_added += o.runs_added;
     runs_present += o.runs_present;
+    cells_present += o.cells_present;
     scalar_points += o.scalar_points;
     events += o.events;
     episodes += o.episodes;

@@ -101,6 +101,9 @@ struct RunWriter::Impl {
   int64_t run_id = 0;
   int64_t last_env_steps = 0;
   bool finished = false;
+  bool last_write_busy = false;  // the last failed write found the file locked by another writer
+  double busy_since = -1.0;      // when writes began to find the lock held (-1: they do not)
+  double lock_wait_limit = kMaxLockWaitSeconds;
 
   // Metric names seen by this writer; key_ids[i] == 0 until a flush has looked it up.
   std::vector<std::string> key_names;
@@ -137,6 +140,31 @@ struct RunWriter::Impl {
         "UPDATE runs SET heartbeat_at = ?2, env_steps = ?3 WHERE run_id = ?1");
     finish_update = detail::Stmt(db, path,
         "UPDATE runs SET status = ?2, failure_reason = ?3, finished_at = ?4 WHERE run_id = ?1");
+  }
+
+  // A write that found the file locked. true: give up (the lock has been held too long).
+  bool lock_held_too_long() {
+    const double now = now_unix_seconds();
+    if (busy_since < 0) {
+      busy_since = now;
+      std::fprintf(stderr, "siglab db: %s is locked by another writer; run %lld keeps its rows in memory and retries\n",
+                   path.c_str(), (long long)run_id);
+    }
+    if (now - busy_since <= lock_wait_limit) return false;
+    busy_since = -1.0;  // the failure is reported; a later write waits anew
+    return true;
+  }
+
+  // write(), retried while another connection holds the lock (each try waits busy_timeout).
+  void write_waiting(int64_t env_steps, const RunStatus* final_status, std::string_view reason) {
+    for (;;) {
+      try {
+        write(env_steps, final_status, reason);
+        return;
+      } catch (const DbError&) {
+        if (!last_write_busy || lock_held_too_long()) throw;
+      }
+    }
   }
 
   void check_open(const char* what) const {
@@ -213,7 +241,13 @@ struct RunWriter::Impl {
   // buffer is kept in memory, so a later flush retries it.
   void write(int64_t env_steps, const RunStatus* final_status, std::string_view reason) {
     std::vector<size_t> resolved_now;
-    begin.step();
+    last_write_busy = false;
+    try {
+      begin.step();
+    } catch (...) {
+      last_write_busy = (sqlite3_extended_errcode(db) & 0xff) == SQLITE_BUSY;
+      throw;
+    }
     begin.reset();
     try {
       resolve_keys(resolved_now);
@@ -236,10 +270,12 @@ struct RunWriter::Impl {
       }
       run(commit);
     } catch (...) {
+      last_write_busy = (sqlite3_extended_errcode(db) & 0xff) == SQLITE_BUSY;
       sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
       for (size_t i : resolved_now) key_ids[i] = 0;
       throw;
     }
+    busy_since = -1.0;
     last_env_steps = env_steps;
     scalars.clear();
     events.clear();
@@ -379,14 +415,23 @@ void RunWriter::timing(int64_t timestep, std::string_view phase, double seconds)
 }
 
 void RunWriter::flush(int64_t env_steps) {
-  impl_->check_open("flush");
-  impl_->write(env_steps, nullptr, {});
+  Impl& m = *impl_;
+  m.check_open("flush");
+  try {
+    m.write(env_steps, nullptr, {});
+  } catch (const DbError&) {
+    if (!m.last_write_busy || m.lock_held_too_long()) throw;
+    // Locked: the rows stay buffered and the next flush writes them.
+  }
 }
+
+void RunWriter::set_lock_wait_limit(double seconds) { impl_->lock_wait_limit = seconds; }
 
 void RunWriter::detach() { impl_->finished = true; }
 
 RowMarks RunWriter::flush_marks(int64_t env_steps) {
-  flush(env_steps);
+  impl_->check_open("flush");
+  impl_->write_waiting(env_steps, nullptr, {});
   return row_marks(impl_->db, impl_->path, impl_->run_id);
 }
 
@@ -395,7 +440,35 @@ void RunWriter::finish(RunStatus status, std::string_view reason, int64_t env_st
   if (status == RunStatus::Running) {
     throw DbError(impl_->path + ": finish() needs a final status, not Running");
   }
-  impl_->write(env_steps, &status, reason);
+  impl_->write_waiting(env_steps, &status, reason);
+}
+
+std::string RunWriter::finish_safely(RunStatus status, std::string_view reason, int64_t env_steps) noexcept {
+  Impl& m = *impl_;
+  if (m.finished) return {};
+  std::string error;
+  try {
+    finish(status, reason, env_steps);
+    return {};
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  // The rows cannot be written; the status is small and may still fit (a full disk often has a
+  // page or two left in the WAL), so the run does not sit as 'running' without a reason.
+  try {
+    m.scalars.clear();
+    m.events.clear();
+    m.episodes.clear();
+    m.timings.clear();
+    const std::string why = std::string(reason) + (reason.empty() ? "" : "; ") +
+                            "rows after the last successful write were lost: " + error;
+    const RunStatus recorded = status == RunStatus::Finished ? RunStatus::Failed : status;
+    m.write(std::max(env_steps, m.last_env_steps), &recorded, why);
+  } catch (const std::exception& e) {
+    error += "; the run's status could not be written either: " + std::string(e.what());
+  }
+  m.finished = true;  // nothing more to try: the destructor must not
+  return error;
 }
 
 }  // namespace siglab::db

@@ -14,19 +14,20 @@ void throw_sqlite(sqlite3* db, const std::string& path, std::string_view what) {
     msg += sqlite3_errmsg(db);
     msg += " (code " + std::to_string(sqlite3_extended_errcode(db)) + ")";
   }
-  throw DbError(msg);
+  throw DbError(msg, db != nullptr ? sqlite3_errcode(db) & 0xff : 0);
 }
 
 void exec(sqlite3* db, const std::string& path, std::string_view sql) {
   char* err = nullptr;
   const std::string text(sql);
-  if (sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err); rc != SQLITE_OK) {
+    const int code = rc & 0xff;
     std::string msg = path + ": " + (err != nullptr ? err : sqlite3_errmsg(db));
     sqlite3_free(err);
     // The start of the statement tells which one failed without flooding the message.
     constexpr size_t kShown = 80;
     msg += " (in: " + text.substr(0, kShown) + (text.size() > kShown ? "...)" : ")");
-    throw DbError(msg);
+    throw DbError(msg, code);
   }
 }
 
@@ -71,13 +72,14 @@ bool Stmt::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  const char* sql = sqlite3_sql(stmt_);
-  // The message is taken before the reset that leaves the statement reusable after the error.
-  const std::string msg = *path_ + ": \"" + (sql != nullptr ? sql : "") + "\" failed: " +
-                          sqlite3_errmsg(db_) + " (code " +
-                          std::to_string(sqlite3_extended_errcode(db_)) + ")";
+  // The message is taken before the reset that leaves the statement reusable after the error. It
+  // names the statement by its first words only: the user needs what failed and why, not the SQL.
+  std::string sql = sqlite3_sql(stmt_) != nullptr ? sqlite3_sql(stmt_) : "";
+  if (sql.size() > 32) sql = sql.substr(0, sql.find(' ', 24) == std::string::npos ? 32 : sql.find(' ', 24)) + " ...";
+  const std::string msg = *path_ + ": " + sqlite3_errmsg(db_) + " (code " +
+                          std::to_string(sqlite3_extended_errcode(db_)) + ", in " + sql + ")";
   sqlite3_reset(stmt_);
-  throw DbError(msg);
+  throw DbError(msg, rc & 0xff);
 }
 
 void Stmt::reset() {
@@ -94,3 +96,22 @@ std::string Stmt::column_text(int i) const {
 bool Stmt::column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
 
 }  // namespace siglab::db::detail
+
+namespace siglab::db {
+
+bool DbError::storage_failure() const {
+  switch (sqlite_code_) {
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_NOMEM:
+    case SQLITE_CORRUPT:
+    case SQLITE_CANTOPEN:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace siglab::db

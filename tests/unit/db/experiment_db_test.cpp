@@ -205,12 +205,13 @@ TEST_CASE("read-only open reads but cannot write, and never migrates", "[db]") {
                     Catch::StartsWith(path + ": ") && Catch::Contains("readonly"));
   CHECK_THROWS_AS(RunWriter(ro, test::sample_info()), DbError);
 
-  // An empty file stays empty: read-only never creates tables.
+  // An empty file is refused read-only (nothing of siglab's to read), and stays empty: read-only
+  // never creates tables.
   const auto empty = tmp.file("empty.db");
   make_raw_file(empty, "PRAGMA user_version = 0;");
-  auto ro_empty = Database::open(empty, OpenMode::ReadOnly);
-  CHECK(ro_empty.schema_version() == 0);
-  CHECK(test::integer(ro_empty, "SELECT count(*) FROM sqlite_schema") == 0);
+  CHECK_THROWS_WITH(Database::open(empty, OpenMode::ReadOnly), empty + ": not a siglab database (it is empty)");
+  auto rw_empty = Database::open(empty);  // a writer makes it siglab's
+  CHECK(rw_empty.schema_version() == Database::current_schema_version());
 }
 
 TEST_CASE("errors from exec name the file", "[db]") {

@@ -178,16 +178,41 @@ TEST_CASE("a flush that cannot get the write lock keeps its rows for the next fl
     other.exec("PRAGMA busy_timeout = 0");
     sqlite3_busy_timeout(db.handle(), 50);  // do not wait the default 10 s in a test
     other.exec("BEGIN IMMEDIATE");
-    CHECK_THROWS_WITH(w.flush(1), Catch::StartsWith(path + ": ") && Catch::Contains("locked"));
+    // Locked: no failure, the rows wait in memory.
+    CHECK_NOTHROW(w.flush(1));
+    w.scalar(2, 2, "a", 2.0);
+    CHECK_NOTHROW(w.flush(2));
     other.exec("ROLLBACK");
   }
-  w.flush(1);
-  CHECK(test::integer(db, "SELECT count(*) FROM scalars") == 1);
+  w.flush(2);
+  CHECK(test::integer(db, "SELECT count(*) FROM scalars") == 2);
+  CHECK(test::integer(db, "SELECT env_steps FROM runs") == 2);
   // Keys are shared by name across runs of one file.
   RunWriter w2(db, test::sample_info());
   w2.scalar(1, 1, "a", 2.0);
   w2.scalar(1, 1, "b", 2.0);
   w2.flush(1);
   CHECK(test::integer(db, "SELECT count(*) FROM metric_keys") == 2);
-  CHECK(test::integer(db, "SELECT count(*) FROM scalars WHERE key = 'a'") == 2);
+  CHECK(test::integer(db, "SELECT count(*) FROM scalars WHERE key = 'a'") == 3);
+}
+
+TEST_CASE("a write lock held past the limit fails the flush, naming the lock", "[db]") {
+  TempDir tmp;
+  const auto path = tmp.file("held.db");
+  auto db = Database::open(path);
+  RunWriter w(db, test::sample_info());
+  w.set_lock_wait_limit(0.3);
+  w.scalar(1, 1, "a", 1.0);
+  auto other = Database::open(path);
+  other.exec("PRAGMA busy_timeout = 0");
+  sqlite3_busy_timeout(db.handle(), 50);
+  other.exec("BEGIN IMMEDIATE");
+  CHECK_NOTHROW(w.flush(1));
+  // finish waits out the lock, up to the limit, then fails with what SQLite said.
+  CHECK_THROWS_WITH(w.finish(RunStatus::Finished, "", 1), Catch::StartsWith(path + ": ") && Catch::Contains("locked"));
+  other.exec("ROLLBACK");
+  // What the failing finish could not write is still buffered: a later finish writes it.
+  w.finish(RunStatus::Finished, "", 1);
+  CHECK(test::integer(db, "SELECT count(*) FROM scalars") == 1);
+  CHECK(test::text(db, "SELECT status FROM runs") == "finished");
 }
