@@ -1,5 +1,7 @@
 #include "plugin/instances.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -107,7 +109,8 @@ void Instance::check(siglab_status status, const char* call) const {
   if (status == SIGLAB_OK) return;
   const char* message = head_of(component_)->last_error(handle_);
   throw PluginError(label() + ": " + call + ": " + (message && *message ? message : "failed") + " (status " +
-                    std::to_string(status) + ")");
+                    std::to_string(status) + ")",
+                    status);
 }
 
 // --- environments ---------------------------------------------------------------------------
@@ -127,12 +130,40 @@ EnvInstance::EnvInstance(const Component& component, const std::string& config_j
 
 const siglab_env_api* EnvInstance::api() const { return static_cast<const siglab_env_api*>(component().c->api); }
 
-void EnvInstance::reset(uint64_t seed, float* obs) { check(api()->reset(handle_, seed, obs, spec_.obs_dim), "reset"); }
+// What an env hands back is checked here, once for every command that drives an env: a NaN
+// reward or observation would otherwise reach the replay buffer and surface later as the
+// algorithm's diverged loss, blaming the wrong plugin.
+void EnvInstance::check_observation(const float* obs, const char* call) const {
+  for (uint32_t i = 0; i < spec_.obs_dim; ++i)
+    if (!std::isfinite(obs[i]))
+      throw PluginError(label() + ": " + call + " returned a non-finite observation (entry " + std::to_string(i) +
+                            " is " + std::to_string(obs[i]) + ")",
+                        SIGLAB_E_NUMERIC);
+}
+
+void EnvInstance::check_reward(float reward) const {
+  if (!std::isfinite(reward))
+    throw PluginError(label() + ": step returned a non-finite reward (" + std::to_string(reward) + ")", SIGLAB_E_NUMERIC);
+  if (spec_.reward_levels.empty()) return;
+  for (float level : spec_.reward_levels)
+    if (std::fabs(reward - level) <= 1e-6f * std::max(1.0f, std::fabs(level))) return;
+  std::string levels;
+  for (float level : spec_.reward_levels) levels += (levels.empty() ? "" : ", ") + std::to_string(level);
+  throw PluginError(label() + ": step returned reward " + std::to_string(reward) +
+                    ", which is none of the levels its spec declares (" + levels + ")");
+}
+
+void EnvInstance::reset(uint64_t seed, float* obs) {
+  check(api()->reset(handle_, seed, obs, spec_.obs_dim), "reset");
+  check_observation(obs, "reset");
+}
 
 siglab_step_result EnvInstance::step(const float* act, float* next_obs) {
   siglab_step_result r{};
   r.struct_size = sizeof(r);
   check(api()->step(handle_, act, spec_.act_dim, next_obs, spec_.obs_dim, &r), "step");
+  check_observation(next_obs, "step");
+  check_reward(r.reward);
   return r;
 }
 

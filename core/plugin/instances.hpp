@@ -48,12 +48,16 @@ class EnvInstance : public Instance {
   EnvInstance(const Component& component, const std::string& config_json, uint64_t seed,
               const siglab_host* host);
   const sdk::EnvSpec& spec() const { return spec_; }
+  // reset and step refuse a non-finite observation or reward, and a reward outside the declared levels
+  // (PluginError naming the env; status SIGLAB_E_NUMERIC for non-finite values).
   void reset(uint64_t seed, float* obs);
   siglab_step_result step(const float* act, float* next_obs);
   void demo_act(float* act);
 
  private:
   const siglab_env_api* api() const;
+  void check_observation(const float* obs, const char* call) const;
+  void check_reward(float reward) const;
   sdk::EnvSpec spec_;
 };
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace siglab::plugin {
 namespace {
@@ -55,6 +56,33 @@ const char* kind_name(int32_t kind) {
   }
 }
 
+namespace {
+
+// Boost.DLL's reader fails on a short or foreign file with "basic_ios::clear: iostream error";
+// the ELF header says what is wrong in words: not ELF at all, or cut short (a copy that did not
+// finish, a full disk).
+std::string elf_problem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[64] = {0};
+  in.read(reinterpret_cast<char*>(h), sizeof h);
+  const auto got = in.gcount();
+  if (got < 4 || h[0] != 0x7f || h[1] != 'E' || h[2] != 'L' || h[3] != 'F') return "not an ELF file";
+  if (got < 64 || h[4] != 2 || h[5] != 1) return "not a 64-bit little-endian ELF file, or cut short in its header";
+  uint64_t shoff = 0;
+  std::memcpy(&shoff, h + 0x28, 8);
+  uint16_t shentsize = 0, shnum = 0;
+  std::memcpy(&shentsize, h + 0x3a, 2);
+  std::memcpy(&shnum, h + 0x3c, 2);
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  const uint64_t needed = shoff + uint64_t(shentsize) * shnum;
+  if (!ec && size < needed)
+    return "truncated: the file has " + std::to_string(size) + " bytes, its ELF header says " + std::to_string(needed);
+  return {};
+}
+
+}  // namespace
+
 std::shared_ptr<Library> Library::load(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -69,7 +97,8 @@ std::shared_ptr<Library> Library::load(const std::string& path) {
   } catch (const PluginError&) {
     throw;
   } catch (const std::exception& e) {
-    refuse(path, std::string("not a loadable shared library (") + e.what() + ")");
+    const std::string problem = elf_problem(path);
+    refuse(path, "not a loadable shared library (" + (problem.empty() ? std::string(e.what()) : problem) + ")");
   }
 
   std::shared_ptr<Library> lib(new Library());

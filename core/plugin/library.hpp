@@ -15,9 +15,15 @@ class shared_library;
 namespace siglab::plugin {
 
 // A library or component the host will not use; the message names the file and what is wrong.
+// status: what the plugin call returned (SIGLAB_E_NUMERIC marks a NaN abort), or INTERNAL.
 class PluginError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit PluginError(const std::string& message, siglab_status status = SIGLAB_E_INTERNAL)
+      : std::runtime_error(message), status_(status) {}
+  siglab_status status() const { return status_; }
+
+ private:
+  siglab_status status_;
 };
 
 struct Component;

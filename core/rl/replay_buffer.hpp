@@ -31,6 +31,10 @@ class BatchStorage {
 class ReplayBuffer {
  public:
   ReplayBuffer(uint32_t obs_dim, uint32_t act_dim, size_t capacity);
+  // What the constructor allocates for this capacity, so a host can refuse a size before trying.
+  static double bytes_for(uint32_t obs_dim, uint32_t act_dim, double capacity) {
+    return capacity * (sizeof(float) * (2.0 * obs_dim + act_dim + 3) + 2 * sizeof(uint8_t) + sizeof(uint32_t));
+  }
 
   // Appends one step of the episode in progress (time order). act is normalised to [-1,1].
   void add(const float* obs, const float* act, float reward, const float* next_obs, float mask, bool demo,

@@ -3,10 +3,35 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <unistd.h>
+
+#include "rl/replay_buffer.hpp"
 
 namespace siglab::run {
 
 using nlohmann::json;
+
+namespace {
+
+// The buffers are allocated whole when the run starts: a capacity this machine cannot hold is
+// named here, with its size, instead of ending in std::bad_alloc (or the OOM killer) later.
+void check_buffer_memory(const TrainerConfig& tc, const sdk::EnvSpec& spec) {
+  const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+  if (!(physical > 0)) return;
+  const double real = rl::ReplayBuffer::bytes_for(spec.obs_dim, spec.act_dim, double(tc.replay_capacity));
+  const double imagined = rl::ReplayBuffer::bytes_for(spec.obs_dim, spec.act_dim, double(tc.imagined_capacity));
+  const auto gib = [](double b) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.1f GiB", b / (1024.0 * 1024.0 * 1024.0));
+    return std::string(s);
+  };
+  if (real + imagined > 0.8 * physical)
+    throw ConfigError(std::string(real >= imagined ? "trainer.replay_capacity" : "trainer.imagined_capacity") +
+                      ": the replay buffers need " + gib(real + imagined) + " for this task (real " + gib(real) +
+                      ", imagined " + gib(imagined) + "), more than 80% of this machine's " + gib(physical));
+}
+
+}  // namespace
 
 void Session::log_cb(void*, int32_t level, const char* message) {
   static const char* names[] = {"debug", "info", "warning", "error"};
@@ -47,6 +72,7 @@ Session::Session(RunConfig config, const plugin::Registry& registry) : config_(s
 
   const RunSeeds seeds = RunSeeds::derive(config_.seed);
   env_.emplace(env_c, config_.env.config.dump(), seeds.env, &host_);
+  check_buffer_memory(config_.trainer, env_->spec());
   eval_env_.emplace(env_c, config_.env.config.dump(), seeds.eval_env, &host_);
   algorithm_.emplace(algo_c, config_.algorithm.config.dump(), seeds.algorithm, &host_, env_->spec());
   if (gen_c) generator_.emplace(*gen_c, config_.generator->config.dump(), seeds.generator, &host_, env_->spec());

@@ -2,6 +2,7 @@
 
 #include "rl/replay_buffer.hpp"
 #include "run/demonstrations.hpp"
+#include "run/divergence.hpp"
 #include "run/schedule.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,11 @@ namespace siglab::run {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A run failed by trainer.divergence_fails (thrown after the period that crossed is logged).
+struct Diverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -142,6 +148,8 @@ struct Trainer::State {
   std::optional<Checkpoint> resume_from;  // set by restore()
   std::optional<double> eval_return, eval_success;
   siglab_advice advice{};
+  DivergenceWatch divergence;
+  double max_abs_reward = 0.0;  // the largest |level|, or the largest |reward| seen on a levelless task
   double period_env_s = 0, period_generator_train_s = 0, period_imagine_s = 0, period_update_s = 0,
          period_eval_s = 0;
   Clock::time_point start = Clock::now();
@@ -154,7 +162,9 @@ struct Trainer::State {
         eval_seed_base(RunSeeds::derive(c.seed).eval_env),
         real(spec.obs_dim, spec.act_dim, size_t(c.trainer.replay_capacity)),
         imagined(spec.obs_dim, spec.act_dim, size_t(c.trainer.imagined_capacity)), schedule(c.trainer.schedule),
-        obs(spec.obs_dim), next_obs(spec.obs_dim), act(spec.act_dim), env_act(spec.act_dim) {
+        obs(spec.obs_dim), next_obs(spec.obs_dim), act(spec.act_dim), env_act(spec.act_dim),
+        divergence(c.trainer.divergence_factor) {
+    for (float level : spec.reward_levels) max_abs_reward = std::max(max_abs_reward, double(std::fabs(level)));
     real_sampler_ctx = {&real, &rng, {}};
     start_sampler_ctx = {&real, &rng, {}};
     sink_ctx = {&imagined, 0};
@@ -246,6 +256,7 @@ struct Trainer::State {
     ++env_steps;
     ++episode_length;
     episode_return += res.reward;
+    if (spec.reward_levels.empty()) max_abs_reward = std::max(max_abs_reward, double(std::fabs(res.reward)));
     real.add(obs.data(), act.data(), res.reward, next_obs.data(), res.terminated ? 0.0f : 1.0f, false, false);
     // The host enforces the spec's horizon too, so a plugin that forgets to truncate cannot run on.
     const bool truncated = res.truncated || episode_length >= int64_t(spec.horizon);
@@ -365,7 +376,18 @@ struct Trainer::State {
     metrics.add("interaction/rate", schedule.interaction_rate());
     if (parts.generator) metrics.add("imagined/appended", double(sink_ctx.appended));
     sink_ctx.appended = 0;
-    for (const auto& [key, mean] : metrics.take_means()) writer.scalar(t, env_steps, key, mean);
+    std::string diverged;
+    for (const auto& [key, mean] : metrics.take_means()) {
+      writer.scalar(t, env_steps, key, mean);
+      if (const auto bound = divergence.crossed(key, mean, max_abs_reward, tc.gamma)) {
+        const nlohmann::json payload = {{"key", key}, {"value", mean}, {"bound", *bound},
+                                        {"factor", tc.divergence_factor}, {"max_abs_reward", max_abs_reward}};
+        writer.event(t, env_steps, "divergence", payload.dump());
+        if (diverged.empty())
+          diverged = "the algorithm diverged: " + key + " averaged " + std::to_string(mean) + " over the period, beyond " +
+                     std::to_string(*bound) + " (trainer.divergence_factor " + std::to_string(tc.divergence_factor) + ")";
+      }
+    }
     writer.timing(t, "env", period_env_s);
     writer.timing(t, "generator_train", period_generator_train_s);
     writer.timing(t, "imagine", period_imagine_s);
@@ -373,6 +395,22 @@ struct Trainer::State {
     writer.timing(t, "eval", period_eval_s);
     period_env_s = period_generator_train_s = period_imagine_s = period_update_s = period_eval_s = 0;
     writer.flush(env_steps);
+    if (!diverged.empty() && tc.divergence_fails) throw Diverged(diverged + "; trainer.divergence_fails is set");
+  }
+
+  // A plugin call that met NaN or Inf ends the run; the events table says so where SQL finds it
+  // (failure_reason has the full message). Returns whether the failing period is still to be
+  // logged (a divergence failure comes from log_period itself, after logging it).
+  bool note_failure(int64_t t, const std::exception_ptr& failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Diverged&) {
+      return false;
+    } catch (const plugin::PluginError& e) {
+      if (e.status() == SIGLAB_E_NUMERIC) writer.event(t, env_steps, "nan_abort", nlohmann::json{{"message", e.what()}}.dump());
+    } catch (...) {
+    }
+    return true;
   }
 
   // --- checkpoints ---------------------------------------------------------------------------
@@ -575,7 +613,7 @@ struct Trainer::State {
     } catch (...) {
       // Keep what the failing period reported (the losses before a divergence matter most).
       try {
-        log_period(t);  // the failing timestep never reached its own log point
+        if (note_failure(t, std::current_exception())) log_period(t);  // it never reached its own log point
       } catch (...) {
       }
       throw;
@@ -612,5 +650,7 @@ Trainer::~Trainer() = default;
 void Trainer::restore(const Checkpoint& checkpoint, const std::string& path) { s_->restore(checkpoint, path); }
 
 Summary Trainer::run() { return s_->run(); }
+
+int64_t Trainer::env_steps() const { return s_->env_steps; }
 
 }  // namespace siglab::run

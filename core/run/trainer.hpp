@@ -61,6 +61,8 @@ class Trainer {
   // plugins; run() then continues where it was taken. CheckpointError naming the file.
   void restore(const Checkpoint& checkpoint, const std::string& path);
   Summary run();
+  // Env steps taken so far: what a failed run records (the progress callback lags behind it).
+  int64_t env_steps() const;
 
  private:
   struct State;

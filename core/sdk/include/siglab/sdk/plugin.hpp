@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -40,6 +42,13 @@ siglab_status guard(std::string& error, F&& f) noexcept {
   } catch (const Error& e) {
     error = e.what();
     return e.status();
+  } catch (const std::bad_alloc&) {
+    // Mostly a size in the config (hidden layers, capacities) too large for this machine.
+    error = "out of memory (std::bad_alloc): its config asks for more memory than there is; check its sizes";
+    return SIGLAB_E_BAD_CONFIG;
+  } catch (const std::length_error& e) {
+    error = std::string("a size too large for a container (") + e.what() + "): check the sizes in its config";
+    return SIGLAB_E_BAD_CONFIG;
   } catch (const std::exception& e) {
     error = e.what();
     return SIGLAB_E_INTERNAL;
