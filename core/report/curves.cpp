@@ -9,14 +9,22 @@ namespace siglab::report {
 
 SeriesStats aggregate(const std::vector<std::vector<Point>>& runs, double smooth) {
   std::map<int64_t, std::vector<double>> at;
+  SeriesStats s;
   for (const auto& run : runs) {
     std::vector<double> v;
-    for (const auto& p : run) v.push_back(p.value);
+    std::vector<int64_t> t;
+    for (const auto& p : run) {
+      if (!std::isfinite(p.value)) {
+        ++s.not_finite;
+        continue;
+      }
+      v.push_back(p.value);
+      t.push_back(p.timestep);
+    }
     if (smooth > 0) v = ema_debiased(v, smooth);
-    for (size_t i = 0; i < run.size(); ++i)
-      if (!std::isnan(v[i])) at[run[i].timestep].push_back(v[i]);
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!std::isnan(v[i])) at[t[i]].push_back(v[i]);
   }
-  SeriesStats s;
   for (const auto& [t, values] : at) {
     const double m = mean(values), se = stderr_of_mean(values);
     s.t.push_back(static_cast<double>(t));

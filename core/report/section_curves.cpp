@@ -33,6 +33,16 @@ Line to_line(const std::string& label, const char* color, const SeriesStats& s, 
 
 }  // namespace
 
+// A plot whose data held NaN or +-Inf says how many points it left out, instead of drawing a
+// line that silently stops (or, before they were skipped, no line at all).
+static void note_not_finite(Plot& p, int64_t count) {
+  if (count == 0) return;
+  static const std::string kTail = " points not finite (NaN or +-Inf): not drawn";
+  int64_t before = 0;
+  if (!p.note.empty()) before = std::stoll(p.note);
+  p.note = std::to_string(before + count) + kTail;
+}
+
 std::string smoothing_text(const Options& o) {
   if (o.smooth <= 0) return "none";
   return "debiased exponential moving average, weight " + fixed(o.smooth, 3) + ", applied to each run before averaging";
@@ -77,6 +87,8 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
       const auto m = aggregate(eval_series(d, runs, [](const EvalRound& e) { return e.mean_return; }), o.smooth);
       const auto k = aggregate(
           eval_series(d, runs, [](const EvalRound& e) { return static_cast<double>(e.env_steps); }), 0.0);
+      note_not_finite(success, s.not_finite);
+      note_not_finite(ret, m.not_finite);
       success.lines.push_back(to_line(legend, c, s, sw));
       ret.lines.push_back(to_line(legend, c, m, sw));
       steps.lines.push_back(to_line(legend, c, k, std::nullopt));

@@ -188,6 +188,9 @@ std::string Plot::svg(int width, int height) const {
   s += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
   s += "<text x=\"" + num(width / 2.0) + "\" y=\"18\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">" +
        escape(title) + "</text>\n";
+  if (!note.empty())
+    s += "<text x=\"" + num(width / 2.0) + "\" y=\"29\" text-anchor=\"middle\" font-size=\"10\" fill=\"#b00\">" +
+         escape(note) + "</text>\n";
 
   // Grid and tick labels.
   const auto xt = nice_ticks(f.x.lo, f.x.hi, 6), yt = nice_ticks(f.y.lo, f.y.hi, 5);

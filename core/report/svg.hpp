@@ -33,6 +33,7 @@ struct Plot {
   std::optional<double> x_min{};                       // start the x axis here (timesteps: 0)
   std::vector<Line> lines{};
   std::vector<Marker> vlines{}, hlines{};
+  std::string note{};  // a line under the title, e.g. how many points were not finite
 
   std::string svg(int width = 600, int height = 340) const;
 };

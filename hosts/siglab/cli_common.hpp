@@ -22,6 +22,7 @@ namespace siglab::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitRunFailed = 1;    // the run started and failed (recorded as failed)
 constexpr int kExitUsage = 2;        // bad arguments, config or plugin: nothing was written
+constexpr int kExitStorage = 3;      // the database could not be written (disk full, I/O error, lock)
 constexpr int kExitInterrupted = 130;
 
 // The built-in plugin directory: <dir of the executable>/../lib/siglab/plugins.
@@ -35,5 +36,10 @@ plugin::Registry load_registry(const std::vector<std::string>& plugin_dirs);
 std::unique_ptr<plugin::EnvInstance> make_env(const plugin::Registry& registry, const std::string& name,
                                               const std::vector<std::string>& sets, uint64_t seed,
                                               nlohmann::json* config_out = nullptr);
+
+// Before a command writes the file `out` (given as option `flag`): refuses an output that is one
+// of the command's inputs, a directory, or any SQLite database, so that no command can destroy a
+// database by a slip of the arguments. Throws run::ConfigError naming the option.
+void refuse_overwrite(const std::string& flag, const std::string& out, const std::vector<std::string>& inputs = {});
 
 }  // namespace siglab::cli

@@ -7,6 +7,7 @@
 #include "db/merge.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -15,6 +16,12 @@ namespace siglab::cli {
 int merge_into(const std::string& out, const std::vector<std::string>& inputs, bool quiet) {
   std::unique_ptr<db::Database> target;
   try {
+    // The target is a database by design, but never one of the inputs.
+    for (const auto& in : inputs) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(out, in, ec))
+        throw std::runtime_error(out + ": is also given as an input; merge into a separate file");
+    }
     target = std::make_unique<db::Database>(db::Database::open(out));
   } catch (const std::exception& e) {
     std::cerr << "siglab merge: " << e.what() << "\n";
@@ -34,10 +41,11 @@ int merge_into(const std::string& out, const std::vector<std::string>& inputs, b
   const auto problems = db::integrity_problems(*target);
   for (const auto& p : problems) std::cerr << "siglab merge: " << out << ": " << p << "\n";
   if (!quiet) {
-    std::printf("merged %zu file(s) into %s: %lld run(s) added, %lld already present; %lld points, %lld events, "
-                "%lld episodes, %lld timings%s\n",
+    std::printf("merged %zu file(s) into %s: %lld run(s) added, %lld already present, %lld finished sweep cell(s) "
+                "already finished there skipped; %lld points, %lld events, %lld episodes, %lld timings%s\n",
                 inputs.size() - size_t(failed_files), out.c_str(), (long long)total.runs_added,
-                (long long)total.runs_present, (long long)total.scalar_points, (long long)total.events,
+                (long long)total.runs_present, (long long)total.cells_present, (long long)total.scalar_points,
+                (long long)total.events,
                 (long long)total.episodes, (long long)total.timings,
                 problems.empty() ? "; integrity and foreign keys ok" : "");
   }

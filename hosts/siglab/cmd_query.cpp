@@ -20,6 +20,30 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+const std::string kReadOnly =
+    "siglab query only reads, and this statement would write; to change a database use the sqlite3 shell on a copy";
+
+// Why the statement is not run, or "": query runs exactly one statement, and only one that reads
+// (VACUUM INTO, a write or a second statement after the first would otherwise run or be dropped
+// without a word).
+std::string refuse_statement(sqlite3* db, sqlite3_stmt* stmt, const char* tail) {
+  if (stmt == nullptr) return "the SQL holds no statement";
+  sqlite3_stmt* next = nullptr;
+  const char* rest = nullptr;
+  // Whitespace, comments and a final ';' prepare to no statement; anything else is a second one.
+  const int rc = sqlite3_prepare_v2(db, tail, -1, &next, &rest);
+  const bool more = rc != SQLITE_OK || next != nullptr;
+  sqlite3_finalize(next);
+  if (more) {
+    std::string second(tail);
+    second = second.substr(second.find_first_not_of(" \t\r\n;"));
+    if (second.size() > 40) second = second.substr(0, 37) + "...";
+    return "one statement at a time: the SQL goes on after the first with \"" + second + "\"";
+  }
+  if (!sqlite3_stmt_readonly(stmt)) return kReadOnly;
+  return {};
+}
+
 }  // namespace
 
 Command add_query_command(CLI::App& app) {
@@ -46,6 +70,10 @@ Command add_query_command(CLI::App& app) {
                 return kExitUsage;
               }
               std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+              if (const std::string refused = refuse_statement(db.handle(), raw, tail); !refused.empty()) {
+                std::cerr << "siglab query: " << refused << "\n";
+                return kExitUsage;
+              }
               const int columns = sqlite3_column_count(raw);
               std::vector<std::vector<std::string>> rows(1);
               for (int c = 0; c < columns; ++c) rows[0].push_back(sqlite3_column_name(raw, c));
@@ -58,7 +86,8 @@ Command add_query_command(CLI::App& app) {
                 }
               }
               if (rc != SQLITE_DONE) {
-                std::cerr << "siglab query: " << o->db << ": " << sqlite3_errmsg(db.handle()) << "\n";
+                std::cerr << "siglab query: " << o->db << ": "
+                          << ((rc & 0xff) == SQLITE_READONLY ? kReadOnly : std::string(sqlite3_errmsg(db.handle()))) << "\n";
                 return kExitUsage;
               }
               if (o->csv) {

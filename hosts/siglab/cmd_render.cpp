@@ -84,6 +84,12 @@ int run_render(const Options& o) {
   for (int i = 0; i < frames; ++i) picked.push_back(all[size_t(i) * (all.size() - 1) / size_t(frames - 1)]);
   const std::string title = o.env + ", policy " + o.policy + ", seed " + std::to_string(o.seed) + ": " +
                             std::to_string(all.size() - 1) + " steps, " + (success ? "success" : "no success");
+  try {
+    refuse_overwrite("--out", o.out);
+  } catch (const std::exception& e) {
+    std::cerr << "siglab render: " << e.what() << "\n";
+    return kExitUsage;
+  }
   std::ofstream out(o.out);
   if (!out) {
     std::cerr << "siglab render: " << o.out << ": cannot write\n";

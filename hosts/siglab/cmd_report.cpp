@@ -42,6 +42,9 @@ Command add_report_command(CLI::App& app) {
             const bool csv = o->format == "csv";
             const std::string out = !o->out.empty() ? o->out : csv ? "report_csv" : "report.html";
             try {
+              // The CSV folder may exist (its tables are replaced); a file in its place is checked.
+              if (!csv || (std::filesystem::exists(out) && !std::filesystem::is_directory(out)))
+                refuse_overwrite("--out", out, {o->db});
               auto db = db::Database::open(o->db, db::OpenMode::ReadOnly);
               const auto data = report::load(db, o->report.experiment);
               if (o->report.experiment && data.runs.empty()) {

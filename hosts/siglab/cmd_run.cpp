@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace siglab::cli {
 namespace {
@@ -35,7 +36,7 @@ struct Options {
   std::string manifest;  // with index: the config is cell `index` of a sweep manifest
   size_t index = 0;
   std::vector<std::string> sets, plugin_dirs;
-  int64_t seed = -1;
+  std::optional<uint64_t> seed;
   int64_t resume = 0;  // > 0: continue this run of --db from its checkpoint
   bool quiet = false;
 };
@@ -48,6 +49,37 @@ int64_t run_to_resume(const Options& o, const std::string& run_key) {
   const auto database = db::Database::open(o.db);
   const int64_t id = db::latest_unfinished_run(database, run_key);
   return id > 0 && std::filesystem::exists(run::checkpoint_path(o.db, id)) ? id : 0;
+}
+
+// "-3", "x" or 2^64 are not seeds: said with the option's name, exit 2 (CLI11 reports it).
+uint64_t parse_seed(const std::string& text) {
+  size_t used = 0;
+  long long v = -1;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != text.size() || v < 0)
+    throw CLI::ValidationError("--seed", "'" + text + "' is not a seed: give an integer from 0 to 9223372036854775807");
+  return uint64_t(v);
+}
+
+// Records how the run ended. false: the database could not take it (said on stderr; the run's
+// rows up to the last successful write are in the file, and its status says what was lost).
+bool record_end(db::RunWriter& writer, db::RunStatus status, const std::string& reason, int64_t env_steps) {
+  const std::string error = writer.finish_safely(status, reason, env_steps);
+  if (error.empty()) return true;
+  std::cerr << "siglab run: run " << writer.run_id() << ": the database could not be written: " << error << "\n";
+  return false;
+}
+
+// A failed run: kExitRunFailed, or kExitStorage when the failure was the database's own or its
+// record could not be written.
+int finish_failed(db::RunWriter& writer, const std::exception& e, int64_t env_steps) {
+  const auto* db_error = dynamic_cast<const db::DbError*>(&e);
+  const bool storage = db_error != nullptr && db_error->storage_failure();
+  if (!record_end(writer, db::RunStatus::Failed, e.what(), env_steps) || storage) return kExitStorage;
+  return kExitRunFailed;
 }
 
 // The removed checkpoint of a finished run is of no more use; its directory goes once empty.
@@ -82,7 +114,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
     if (!raw.is_object())
       throw run::ConfigError((o.manifest.empty() ? o.config_path : o.manifest) + ": the config must be a JSON object");
     for (const auto& s : o.sets) run::apply_override(raw, s);
-    if (o.seed >= 0) raw["seed"] = o.seed;
+    if (o.seed) raw["seed"] = *o.seed;
     auto config = run::resolve_run_config(raw);
     const auto registry = load_registry(o.plugin_dirs);
     session = std::make_unique<run::Session>(std::move(config), registry);
@@ -128,6 +160,9 @@ int run_experiment(const Options& o, const std::string& command_line) {
       plan.path = run::checkpoint_path(o.db, writer->run_id());
       plan.identity = run::checkpoint_identity(writer->run_id(), host_build, config, session->plugins_json());
     }
+  } catch (const db::DbError& e) {
+    std::cerr << "siglab run: " << e.what() << "\n";
+    return e.storage_failure() ? kExitStorage : kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
     return kExitUsage;
@@ -140,12 +175,10 @@ int run_experiment(const Options& o, const std::string& command_line) {
               << (config.generator ? " with " + config.generator->name : std::string()) << ", seed " << config.seed
               << ", " << config.trainer.total_timesteps << " timesteps -> " << o.db << "\n";
   ProgressPrinter printer;
-  int64_t env_steps = checkpoint ? checkpoint->env_steps : 0;
   std::unique_ptr<run::Trainer> trainer;
   try {
     trainer = std::make_unique<run::Trainer>(config, session->parts(), *writer, session->metrics(), stop,
                                              [&](const run::Progress& p) {
-                                               env_steps = p.env_steps;
                                                if (!o.quiet) printer.update(p);
                                              },
                                              &plan);
@@ -160,10 +193,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
     }
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
-    if (!checkpoint) {
-      writer->finish(db::RunStatus::Failed, e.what(), 0);
-      return kExitRunFailed;
-    }
+    if (!checkpoint) return finish_failed(*writer, e, 0);
     // A resume refused: nothing of the run has changed, it stays as it was for another try.
     writer->detach();
     return kExitUsage;
@@ -174,8 +204,9 @@ int run_experiment(const Options& o, const std::string& command_line) {
     if (s.interrupted) {
       std::string why = stop_signal_name();
       if (why.empty()) why = "a stop request";
-      writer->finish(db::RunStatus::Interrupted, "interrupted by " + why + " at timestep " + std::to_string(s.timesteps),
-                     s.env_steps);
+      if (!record_end(*writer, db::RunStatus::Interrupted,
+                      "interrupted by " + why + " at timestep " + std::to_string(s.timesteps), s.env_steps))
+        return kExitStorage;
       std::cerr << "siglab: run " << writer->run_id() << " interrupted by " << why << " at timestep " << s.timesteps
                 << "; everything up to it is in " << o.db;
       if (s.checkpointed_at >= 0)
@@ -183,7 +214,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
       std::cerr << "\n";
       return kExitInterrupted;
     }
-    writer->finish(db::RunStatus::Finished, "", s.env_steps);
+    if (!record_end(*writer, db::RunStatus::Finished, "", s.env_steps)) return kExitStorage;
     remove_checkpoint(plan.path);
     if (!o.quiet) {
       std::printf("run %lld finished: %lld timesteps, %lld env steps", (long long)writer->run_id(),
@@ -197,9 +228,8 @@ int run_experiment(const Options& o, const std::string& command_line) {
     return kExitOk;
   } catch (const std::exception& e) {
     printer.finish();
-    writer->finish(db::RunStatus::Failed, e.what(), env_steps);
     std::cerr << "siglab run: run " << writer->run_id() << " failed: " << e.what() << "\n";
-    return kExitRunFailed;
+    return finish_failed(*writer, e, trainer->env_steps());
   }
 }
 
@@ -210,7 +240,9 @@ Command add_run_command(CLI::App& app, const std::string& command_line) {
   auto o = std::make_shared<Options>();
   auto* config = cmd->add_option("config", o->config_path, "Run config (JSON), e.g. experiments/quickstart.json");
   auto* set = cmd->add_option("--set", o->sets, "Override a config key: dotted.key=value (JSON value, else a string); repeatable");
-  auto* seed = cmd->add_option("--seed", o->seed, "Override the config's seed");
+  // A string first, so "-3" is named as not a seed instead of being read as an option or wrapped.
+  auto* seed = cmd->add_option_function<std::string>(
+      "--seed", [o](const std::string& text) { o->seed = parse_seed(text); }, "Override the config's seed (0 to 2^63-1)");
   // A manifest cell is run exactly as expanded: its key names that config, so no overrides.
   auto* manifest = cmd->add_option("--manifest", o->manifest, "Sweep manifest (siglab sweep expand); run cell --index")
                        ->excludes(config)->excludes(set)->excludes(seed);

@@ -43,6 +43,7 @@ Command add_sweep_expand(CLI::App& sweep) {
               if (o->out.empty()) {
                 for (const auto& c : cells) std::cout << sweep::manifest_line(c) << "\n";
               } else {
+                refuse_overwrite("--out", o->out, {o->sweep_file});
                 sweep::write_manifest(o->out, cells);
                 std::cerr << "siglab sweep: " << cells.size() << " cells -> " << o->out << "\n";
               }

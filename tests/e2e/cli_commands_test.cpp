@@ -45,7 +45,7 @@ TEST_CASE("siglab query prints a table or CSV and cannot write", "[e2e]") {
   CHECK(r.out == "kind,n\neval,6\ntrain,15\n");
   r = run_siglab({"query", "--db", db, "DELETE FROM runs"});
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.out, Catch::Contains("readonly"));
+  CHECK_THAT(r.out, Catch::Contains("siglab query only reads"));
   CHECK(query_one(db, "SELECT count(*) FROM runs") == "1");
   r = run_siglab({"query", "--db", dir.file("missing.db"), "SELECT 1"});
   CHECK(r.exit_code == 2);
