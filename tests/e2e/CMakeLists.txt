@@ -1,6 +1,6 @@
 # End-to-end: the siglab executable run as a user would, its database read back with SQL.
 siglab_add_test(e2e_test
-  SOURCES host_runs_test.cpp bad_config_test.cpp run_lifecycle_test.cpp cli_commands_test.cpp
+  SOURCES host_runs_test.cpp bad_config_test.cpp run_lifecycle_test.cpp cli_commands_test.cpp hostile_input_test.cpp
   LABELS e2e TIMEOUT 600)
 target_link_libraries(e2e_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation siglab_extraction siglab_push siglab_lift siglab_door fixture_failing fixture_abi_too_new)
@@ -14,3 +14,10 @@ siglab_add_test(learning_test SOURCES learning_test.cpp LABELS "e2e;slow" TIMEOU
 add_dependencies(learning_test siglab siglab_pendulum siglab_sac siglab_td3)
 siglab_add_test(resume_test SOURCES resume_test.cpp LABELS e2e TIMEOUT 600)
 add_dependencies(resume_test siglab siglab_pendulum siglab_random siglab_navigation siglab_sac siglab_gqe siglab_sig)
+
+# The fault-injecting SQLite VFS, preloaded into the host by the storage-fault test.
+add_library(siglab_sqlite_fault_vfs MODULE ${PROJECT_SOURCE_DIR}/tests/support/sqlite_fault_vfs.c)
+target_link_libraries(siglab_sqlite_fault_vfs PRIVATE SQLite::SQLite3)
+siglab_add_test(storage_faults_test SOURCES faults/storage_faults_test.cpp LABELS e2e TIMEOUT 900)
+target_compile_definitions(storage_faults_test PRIVATE SIGLAB_TEST_FAULT_VFS="$<TARGET_FILE:siglab_sqlite_fault_vfs>")
+add_dependencies(storage_faults_test siglab siglab_pendulum siglab_random siglab_sqlite_fault_vfs)
