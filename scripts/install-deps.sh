@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev                     # configs
   munge slurmctld slurmd slurm-client    # the Slurm job-array test (a one-node cluster on localhost)
   chromium                               # renders siglab report's HTML in the e2e test (headless)
+  clang libclang-rt-14-dev               # the config fuzzer (libFuzzer with ASan/UBSan), tests/fuzz
 )
 
 missing=()

@@ -32,6 +32,15 @@ void apply_override(json& config, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set " + assignment + ": expected key=value, e.g. trainer.total_timesteps=2000");
+  // Every string siglab stores is JSON, and JSON is UTF-8: a stray byte is refused here, not when
+  // the config is written out (found by the config fuzzer, tests/fuzz/regressions).
+  try {
+    (void)json(assignment).dump();
+  } catch (const json::type_error& e) {
+    std::string what = e.what();
+    if (const auto cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+    throw ConfigError("--set: not valid UTF-8 (" + what + ")");
+  }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   json value = override_value(assignment, text);
