@@ -1,6 +1,10 @@
 // core/report/svg and html: ticks, labels, lines, bands, dotted tails, escaping.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+
+#include "report/curves.hpp"
 #include "report/html.hpp"
 #include "report/svg.hpp"
 
@@ -70,4 +74,25 @@ TEST_CASE("tables show N/A for missing values and percentages, CSV keeps full pr
   CHECK(Cell::pct(0.35051).csv_text() == "0.35050999999999999");
   CHECK(Cell::num(-0.0001, 2).html_text() == "0.00");
   CHECK(Cell::num(std::nan("")).kind == Cell::Kind::Missing);
+}
+
+TEST_CASE("a -Inf point is skipped and counted, not a blank curve", "[report][svg]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Two runs; one has a -Inf return at t=2. With smoothing a single -Inf used to poison every
+  // later point of its run, and the mean over runs with it: the plot came out empty.
+  const std::vector<std::vector<Point>> runs = {{{1, -10}, {2, -inf}, {3, -8}}, {{1, -12}, {2, -9}, {3, -7}}};
+  for (double smooth : {0.0, 0.6}) {
+    const SeriesStats s = aggregate(runs, smooth);
+    CHECK(s.not_finite == 1);
+    REQUIRE(s.t == std::vector<double>{1, 2, 3});
+    CHECK(s.n == std::vector<int>{2, 1, 2});
+    for (double m : s.mean) CHECK(std::isfinite(m));
+  }
+  Plot p;
+  p.title = "returns";
+  p.note = "1 points not finite (NaN or +-Inf): not drawn";
+  p.lines.push_back({"a", "#000", {1, 2, 3}, {-10, -9, -8}});
+  const std::string svg = p.svg();
+  CHECK(count(svg, "not finite") == 1);
+  CHECK(count(svg, "<polyline") == 1);
 }
