@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace siglab::cli {
 
@@ -53,6 +54,14 @@ bool is_sqlite_file(const std::string& path) {
 }
 
 }  // namespace
+
+bool record_end(const char* command, db::RunWriter& writer, db::RunStatus status, const std::string& reason,
+                int64_t env_steps) {
+  const std::string error = writer.finish_safely(status, reason, env_steps);
+  if (error.empty()) return true;
+  std::cerr << command << ": run " << writer.run_id() << ": the database could not be written: " << error << "\n";
+  return false;
+}
 
 void refuse_overwrite(const std::string& flag, const std::string& out, const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;

@@ -1,6 +1,7 @@
 // What the siglab subcommands share: exit codes, plugin discovery, build facts.
 #pragma once
 
+#include "db/experiment_db.hpp"
 #include "plugin/instances.hpp"
 #include "plugin/registry.hpp"
 
@@ -36,6 +37,11 @@ plugin::Registry load_registry(const std::vector<std::string>& plugin_dirs);
 std::unique_ptr<plugin::EnvInstance> make_env(const plugin::Registry& registry, const std::string& name,
                                               const std::vector<std::string>& sets, uint64_t seed,
                                               nlohmann::json* config_out = nullptr);
+
+// Records how a run ended (RunWriter::finish_safely). false: the database could not take it,
+// said on stderr after `command`; the rows up to the last successful write are in the file.
+bool record_end(const char* command, db::RunWriter& writer, db::RunStatus status, const std::string& reason,
+                int64_t env_steps);
 
 // Before a command writes the file `out` (given as option `flag`): refuses an output that is one
 // of the command's inputs, a directory, or any SQLite database, so that no command can destroy a

@@ -76,15 +76,15 @@ int run_demo(const Options& o, const std::string& command_line) {
       if (writer) writer->episode(0, steps, db::EpisodeKind::Demo, e.ret, e.length, e.success);
     }
   } catch (const std::exception& e) {
-    if (writer) writer->finish(db::RunStatus::Failed, e.what(), steps);
     std::cerr << "siglab demo: " << e.what() << "\n";
+    if (writer && !record_end("siglab demo", *writer, db::RunStatus::Failed, e.what(), steps)) return kExitStorage;
     return kExitRunFailed;
   }
   const double n = double(std::max<int64_t>(o.episodes, 1));
   std::printf("%s demonstrator, %lld episodes (seed %llu): success rate %.2f, mean return %.2f, mean length %.1f\n",
               o.env.c_str(), (long long)o.episodes, (unsigned long long)o.seed, successes / n, returns / n, steps / n);
   if (writer) {
-    writer->finish(db::RunStatus::Finished, "", steps);
+    if (!record_end("siglab demo", *writer, db::RunStatus::Finished, "", steps)) return kExitStorage;
     std::printf("recorded as run %lld in %s (episodes kind 'demo'); a collector keeps only the successful ones\n",
                 (long long)writer->run_id(), o.db.c_str());
   }

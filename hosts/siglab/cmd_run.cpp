@@ -64,21 +64,12 @@ uint64_t parse_seed(const std::string& text) {
   return uint64_t(v);
 }
 
-// Records how the run ended. false: the database could not take it (said on stderr; the run's
-// rows up to the last successful write are in the file, and its status says what was lost).
-bool record_end(db::RunWriter& writer, db::RunStatus status, const std::string& reason, int64_t env_steps) {
-  const std::string error = writer.finish_safely(status, reason, env_steps);
-  if (error.empty()) return true;
-  std::cerr << "siglab run: run " << writer.run_id() << ": the database could not be written: " << error << "\n";
-  return false;
-}
-
 // A failed run: kExitRunFailed, or kExitStorage when the failure was the database's own or its
 // record could not be written.
 int finish_failed(db::RunWriter& writer, const std::exception& e, int64_t env_steps) {
   const auto* db_error = dynamic_cast<const db::DbError*>(&e);
   const bool storage = db_error != nullptr && db_error->storage_failure();
-  if (!record_end(writer, db::RunStatus::Failed, e.what(), env_steps) || storage) return kExitStorage;
+  if (!record_end("siglab run", writer, db::RunStatus::Failed, e.what(), env_steps) || storage) return kExitStorage;
   return kExitRunFailed;
 }
 
@@ -204,7 +195,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
     if (s.interrupted) {
       std::string why = stop_signal_name();
       if (why.empty()) why = "a stop request";
-      if (!record_end(*writer, db::RunStatus::Interrupted,
+      if (!record_end("siglab run", *writer, db::RunStatus::Interrupted,
                       "interrupted by " + why + " at timestep " + std::to_string(s.timesteps), s.env_steps))
         return kExitStorage;
       std::cerr << "siglab: run " << writer->run_id() << " interrupted by " << why << " at timestep " << s.timesteps
@@ -214,7 +205,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
       std::cerr << "\n";
       return kExitInterrupted;
     }
-    if (!record_end(*writer, db::RunStatus::Finished, "", s.env_steps)) return kExitStorage;
+    if (!record_end("siglab run", *writer, db::RunStatus::Finished, "", s.env_steps)) return kExitStorage;
     remove_checkpoint(plan.path);
     if (!o.quiet) {
       std::printf("run %lld finished: %lld timesteps, %lld env steps", (long long)writer->run_id(),

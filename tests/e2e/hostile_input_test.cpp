@@ -195,6 +195,12 @@ TEST_CASE("unhelpful messages made helpful", "[e2e][hostile]") {
     refused({"run", k.dir.file("secret.json"), "--db", k.db}, "cannot open config file: Permission denied");
   }
   refused({"run", good, "--db", ""}, "the database path is empty");
+  if (geteuid() != 0) {  // root writes any file
+    fs::permissions(k.db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const Result r = refused({"run", good, "--db", k.db}, "the file is read-only (see its permissions)");
+    CHECK_THAT(r.out, !Catch::Contains("INSERT"));
+    fs::permissions(k.db, fs::perms::owner_read | fs::perms::owner_write);
+  }
   refused({"run", good, "--db", k.db, "--plugin-dir", k.dir.file("no-such-dir")}, "--plugin-dir " + k.dir.file("no-such-dir") + ": no such directory or file");
   // A library cut short names the truncation, not an iostream error.
   const std::string lib = std::string(SIGLAB_TEST_PLUGIN_DIR) + "/siglab_pendulum.so";
