@@ -90,6 +90,9 @@ RunConfig resolve_run_config(const json& raw) {
   tc.divergence_fails = t.value("divergence_fails", tc.divergence_fails);
   const json& s = t.at("schedule");
   tc.schedule = {s.at("mode").get<std::string>(), s.at("switch_at").get<int64_t>(), s.at("f_less").get<double>()};
+  // Absent = off, and not filled in (like checkpoint_every), so existing run keys stay as they were.
+  tc.schedule.switch_back_after = s.value("switch_back_after", int64_t{0});
+  tc.schedule.switch_back_drop = s.value("switch_back_drop", 0.0);
   if (tc.schedule.mode == "adaptive" && !c.generator)
     throw ConfigError("trainer.schedule.mode: 'adaptive' follows the generator's switch, but no generator is set");
   if (tc.schedule.mode == "fixed" && tc.schedule.switch_at <= 0)

@@ -18,6 +18,11 @@ struct ScheduleConfig {
   std::string mode = "never";  // never | fixed | adaptive
   int64_t switch_at = 0;
   double f_less = 0.004;
+  // The switch-back guard (any generator; both 0 = off, the default): back to full interaction
+  // when switch_ready has read 0 for switch_back_after timesteps in a row, or when an evaluation
+  // after the switch scores switch_back_drop below the success rate at the switch.
+  int64_t switch_back_after = 0;
+  double switch_back_drop = 0.0;
 };
 
 struct TrainerConfig {

@@ -144,6 +144,7 @@ struct Trainer::State {
   int64_t eval_round = 0;
   int64_t last_eval = -1;   // timestep of the last complete evaluation round
   int64_t last_logged = 0;  // timestep of the last complete log period
+  int64_t checked_eval = -1;  // the last evaluation the switch-back guard has seen
   int64_t checkpointed_at = -1;
   std::optional<Checkpoint> resume_from;  // set by restore()
   std::optional<double> eval_return, eval_success;
@@ -296,8 +297,12 @@ struct Trainer::State {
 
   void maybe_switch(int64_t t) {
     const bool ready = parts.generator && advice.switch_ready;
+    if (schedule.reduced()) {
+      maybe_switch_back(t, ready);
+      return;
+    }
     if (!schedule.should_switch(t, ready)) return;
-    schedule.switch_now(t);
+    schedule.switch_now(t, eval_success);
     nlohmann::json payload = {{"mode", tc.schedule.mode}, {"f_less", tc.schedule.f_less}};
     if (parts.generator) {
       payload["model_loss"] = advice.model_loss;
@@ -305,6 +310,21 @@ struct Trainer::State {
       payload["loss_std"] = advice.loss_std;
     }
     writer.event(t, env_steps, "switch", payload.dump());
+    writer.flush(env_steps);
+  }
+
+  // The switch-back guard: an events row of kind switch_back with the reason; the interaction
+  // rate is full again from the next timestep.
+  void maybe_switch_back(int64_t t, bool ready) {
+    std::optional<double> fresh;
+    if (last_eval > checked_eval) fresh = eval_success;
+    checked_eval = last_eval;
+    const std::string why = schedule.should_switch_back(ready, fresh);
+    if (why.empty()) return;
+    schedule.switch_back();
+    nlohmann::json payload = {{"reason", why}};
+    if (eval_success) payload["eval_success"] = *eval_success;
+    writer.event(t, env_steps, "switch_back", payload.dump());
     writer.flush(env_steps);
   }
 
@@ -438,6 +458,7 @@ struct Trainer::State {
     w.put(eval_round);
     w.put(last_eval);
     w.put(last_logged);
+    w.put(checked_eval);
     put_optional(w, eval_return);
     put_optional(w, eval_success);
     w.put(advice.horizon);
@@ -470,6 +491,7 @@ struct Trainer::State {
     eval_round = r.get<int64_t>();
     last_eval = r.get<int64_t>();
     last_logged = r.get<int64_t>();
+    checked_eval = r.get<int64_t>();
     eval_return = get_optional(r);
     eval_success = get_optional(r);
     advice.horizon = r.get<uint32_t>();

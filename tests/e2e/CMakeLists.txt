@@ -1,6 +1,7 @@
 # End-to-end: the siglab executable run as a user would, its database read back with SQL.
 siglab_add_test(e2e_test
   SOURCES host_runs_test.cpp bad_config_test.cpp run_lifecycle_test.cpp cli_commands_test.cpp hostile_input_test.cpp
+          switch_back_test.cpp
   LABELS e2e TIMEOUT 600)
 target_link_libraries(e2e_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(e2e_test siglab siglab_pendulum siglab_random siglab_navigation siglab_extraction siglab_push siglab_lift siglab_door fixture_failing fixture_abi_too_new)
