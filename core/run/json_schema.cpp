@@ -99,6 +99,10 @@ json validate(const json& schema, const json& value, const std::string& path) {
   if (value.is_number_float() && integer_only(schema)) out = value.get<int64_t>();
 
   if (value.is_array()) {
+    if (auto m = schema.find("maxItems"); m != schema.end() && value.size() > m->get<size_t>())
+      fail(path, std::to_string(value.size()) + " items, more than the maximum " + m->dump());
+    if (auto m = schema.find("minItems"); m != schema.end() && value.size() < m->get<size_t>())
+      fail(path, std::to_string(value.size()) + " items, fewer than the minimum " + m->dump());
     if (auto items = schema.find("items"); items != schema.end())
       for (size_t i = 0; i < value.size(); ++i) out[i] = validate(*items, value[i], path + "[" + std::to_string(i) + "]");
   }

@@ -31,7 +31,7 @@ class TemplateAlgorithm final : public siglab::sdk::Algorithm {
     "type": "object", "additionalProperties": false,
     "properties": {
       "noise": {"type": "number", "default": 0.3, "minimum": 0, "description": "action noise std"},
-      "batch_size": {"type": "integer", "default": 64, "minimum": 1}
+      "batch_size": {"type": "integer", "default": 64, "minimum": 1, "maximum": 65536}
     }})";
 
   explicit TemplateAlgorithm(const siglab::sdk::Context& ctx)

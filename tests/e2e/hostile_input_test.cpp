@@ -7,6 +7,10 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 
@@ -239,4 +243,38 @@ TEST_CASE("one sweep cell finished in two sweep directories merges as one seed",
   CHECK_THAT(r.out, Catch::Contains("1 run(s) added, 0 already present, 1 finished sweep cell(s) already finished there skipped"));
   CHECK(query_one(d.file("all.db"), "SELECT count(*) FROM runs") == "1");
   CHECK(query_one(d.file("all.db"), "SELECT MAX(n_seeds) FROM v_curve") == "1");
+}
+
+namespace {
+
+// Every integer a schema declares, with its path, that has no maximum (arrays: their items, and
+// the array itself without maxItems).
+void unbounded(const nlohmann::json& schema, const std::string& path, std::vector<std::string>& out) {
+  if (!schema.is_object()) return;
+  const auto type = schema.value("type", nlohmann::json());
+  const bool integer = type == "integer" || (type.is_array() && std::find(type.begin(), type.end(), "integer") != type.end());
+  if (integer && !schema.contains("maximum")) out.push_back(path);
+  if (type == "array" && schema.contains("items") && !schema.contains("maxItems")) out.push_back(path + " (maxItems)");
+  if (schema.contains("items")) unbounded(schema["items"], path + "[]", out);
+  if (schema.contains("properties"))
+    for (const auto& [key, p] : schema["properties"].items()) unbounded(p, path.empty() ? key : path + "." + key, out);
+}
+
+}  // namespace
+
+TEST_CASE("every integer of the run config and of every plugin's schema has a maximum", "[e2e][hostile]") {
+  std::vector<std::string> missing;
+  unbounded(nlohmann::json::parse(read_file(kSource + "/schemas/run-config.schema.json")), "run", missing);
+  const Result r = run_siglab({"plugins", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto listing = nlohmann::json::parse(r.out);
+  size_t components = 0;
+  for (const auto& c : listing.at("components")) {
+    unbounded(c.at("config_schema"), c.at("kind").get<std::string>() + " " + c.at("name").get<std::string>(), missing);
+    ++components;
+  }
+  CHECK(components >= 13);  // the built-in ones: 6 algorithms, 6 envs, SIG
+  INFO("integers without a maximum:");
+  for (const auto& m : missing) INFO(m);
+  CHECK(missing.empty());
 }

@@ -9,7 +9,7 @@ namespace {
 const std::string kSchema = sdk::extend_schema(Td3::config_schema, R"json({
   "properties": {
     "use_demos": {"default": true, "description": "seed the replay buffer with demonstrations (OEFD's behaviour cloning samples them)"},
-    "demo_batch_size": {"type": "integer", "default": 128, "minimum": 1, "description": "demonstration transitions per update for the behaviour-cloning loss"},
+    "demo_batch_size": {"type": "integer", "default": 128, "minimum": 1, "maximum": 65536, "description": "demonstration transitions per update for the behaviour-cloning loss"},
     "bc_weight": {"type": "number", "default": 1, "minimum": 0, "description": "lambda_BC, the weight of the Q-filtered behaviour-cloning loss"},
     "bc_decay": {"type": "number", "default": 1, "minimum": 0, "maximum": 1, "description": "lambda_BC is multiplied by this once per update (1: constant)"}
   }

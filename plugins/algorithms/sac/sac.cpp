@@ -18,7 +18,7 @@ const char* const Sac::config_schema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 65536}, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
+    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
     "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
     "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
     "alpha_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of log alpha (auto_alpha)"},
@@ -27,13 +27,13 @@ const char* const Sac::config_schema = R"json({
     "alpha": {"type": "number", "default": 0.2, "minimum": 0, "description": "entropy temperature; the initial value with auto_alpha"},
     "auto_alpha": {"type": "boolean", "default": false, "description": "tune alpha towards target_entropy"},
     "target_entropy": {"type": "number", "description": "entropy target of auto_alpha; default -act_dim"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "transitions per update"},
-    "target_update_interval": {"type": "integer", "default": 1, "minimum": 1, "description": "updates between soft target updates"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "transitions per update"},
+    "target_update_interval": {"type": "integer", "default": 1, "minimum": 1, "maximum": 100000, "description": "updates between soft target updates"},
     "critic_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max joint gradient norm of the critics; 0 disables"},
     "actor_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max gradient norm of the actor; 0 disables"},
     "mcac": {"type": "boolean", "default": false, "description": "Monte Carlo augmented targets y = max(y, G_t); also asks for demos"},
     "use_demos": {"type": "boolean", "default": false, "description": "seed the replay buffer with demonstrations (implied by mcac)"},
-    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "description": "updates on demonstrations alone before the online loop"},
+    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "updates on demonstrations alone before the online loop"},
     "actor_init": {"type": "string", "enum": ["xavier", "pytorch"], "default": "xavier", "description": "actor initialiser"},
     "critic_init": {"type": "string", "enum": ["xavier", "pytorch"], "default": "pytorch", "description": "critic initialiser"}
   }

@@ -18,7 +18,7 @@ const char* const Td3::config_schema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 65536}, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
+    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
     "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
     "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
     "gamma": {"type": "number", "default": 0.99, "minimum": 0, "maximum": 1, "description": "discount"},
@@ -26,13 +26,13 @@ const char* const Td3::config_schema = R"json({
     "policy_noise": {"type": "number", "default": 0.2, "minimum": 0, "description": "std of the target policy smoothing noise"},
     "noise_clip": {"type": "number", "default": 0.5, "minimum": 0, "description": "clip of the target policy smoothing noise"},
     "exploration_noise": {"type": "number", "default": 0.1, "minimum": 0, "description": "std of the Gaussian acting noise (actions clipped to [-1,1])"},
-    "policy_delay": {"type": "integer", "default": 2, "minimum": 1, "description": "critic updates per actor and target update"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "transitions per update"},
+    "policy_delay": {"type": "integer", "default": 2, "minimum": 1, "maximum": 1000, "description": "critic updates per actor and target update"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "transitions per update"},
     "critic_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max joint gradient norm of the critics; 0 disables"},
     "actor_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max gradient norm of the actor; 0 disables"},
     "mcac": {"type": "boolean", "default": false, "description": "Monte Carlo augmented targets y = max(y, G_t); also asks for demos"},
     "use_demos": {"type": "boolean", "default": false, "description": "seed the replay buffer with demonstrations (implied by mcac)"},
-    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "description": "updates on demonstrations alone before the online loop"},
+    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "updates on demonstrations alone before the online loop"},
     "init": {"type": "string", "enum": ["pytorch", "xavier"], "default": "pytorch", "description": "initialiser of all networks"}
   }
 })json";

@@ -19,7 +19,7 @@ class Pendulum final : public siglab::sdk::Env {
     "type": "object", "additionalProperties": false,
     "properties": {
       "g": {"type": "number", "default": 10.0, "minimum": 0, "description": "gravity [m/s^2]"},
-      "horizon": {"type": "integer", "default": 200, "minimum": 1, "description": "steps per episode"}
+      "horizon": {"type": "integer", "default": 200, "minimum": 1, "maximum": 100000, "description": "steps per episode"}
     }})";
 
   explicit Pendulum(const siglab::sdk::Context& ctx)

@@ -8,11 +8,11 @@ const char* const kSigConfigSchema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "hidden": {"type": "array", "default": [256, 256], "description": "hidden widths of SIM, AVM and RIM (ReLU): three Linear layers in -> 256 -> 256 -> out"},
+    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden widths of SIM, AVM and RIM (ReLU): three Linear layers in -> 256 -> 256 -> out"},
     "sim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of SIM f(s,a)"},
     "avm_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of AVM g(s,s')"},
     "rim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of RIM h(s')"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "real transitions per SSG update (one update per timestep)"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "real transitions per SSG update (one update per timestep)"},
     "avm": {"type": "boolean", "default": true, "description": "false: the w/o AVM ablation (L_SA = L_S)"},
     "standardize_delta": {"type": "boolean", "default": true, "description": "SIM's net predicts s' - s in units of its running mean/std (a fixed affine map inside f; the losses are unchanged)"},
     "std_floor": {"type": "number", "default": 0.001, "minimum": 0, "description": "smallest std the running input standardiser divides by"},
@@ -26,10 +26,10 @@ const char* const kSigConfigSchema = R"json({
     "r_max": {"type": "number", "default": 0.125, "minimum": 0, "maximum": 1, "description": "largest imagined share of a policy batch (table 1)"},
     "eps": {"type": "number", "default": 0.5, "minimum": 0, "description": "switch threshold on mu_t (table 1)"},
     "tau": {"type": "number", "default": 0.2, "minimum": 0, "description": "switch threshold on sigma_t (table 1)"},
-    "k_consecutive": {"type": "integer", "default": 1000, "minimum": 1, "description": "K: timesteps mu < eps and sigma < tau must hold in a row (eq. 14)"},
-    "loss_window": {"type": "integer", "default": 0, "minimum": 0, "description": "0: mu_t, sigma_t over all timesteps (eq. 13); N: over the last N"},
-    "horizon": {"type": "integer", "default": 0, "minimum": 0, "description": "h_env of eq. 11; 0 takes the task's horizon"},
-    "imagine_batch": {"type": "integer", "default": 1, "minimum": 1, "description": "B: B trajectories every B timesteps (1: one per timestep, the paper)"}
+    "k_consecutive": {"type": "integer", "default": 1000, "minimum": 1, "maximum": 100000000, "description": "K: timesteps mu < eps and sigma < tau must hold in a row (eq. 14)"},
+    "loss_window": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "0: mu_t, sigma_t over all timesteps (eq. 13); N: over the last N"},
+    "horizon": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "description": "h_env of eq. 11; 0 takes the task's horizon"},
+    "imagine_batch": {"type": "integer", "default": 1, "minimum": 1, "maximum": 100000, "description": "B: B trajectories every B timesteps (1: one per timestep, the paper)"}
   }
 })json";
 
