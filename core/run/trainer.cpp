@@ -79,14 +79,35 @@ siglab_status policy_cb(void* ctx, const float* obs, uint32_t n, uint32_t /*obs_
 struct SinkContext {
   rl::ReplayBuffer* imagined;
   int64_t appended = 0;  // transitions in the current log period
+  std::string error;     // why the last append was refused, for the generator's failure message
 };
 
+bool all_finite(const float* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// Nothing non-finite enters the imagined buffer: a whole batch is refused before any of it is
+// stored, and the reason is kept so that the run's failure names the generator and what it sent.
 siglab_status append_cb(void* ctx, const siglab_batch* t) {
   auto* c = static_cast<SinkContext*>(ctx);
-  if (t == nullptr || t->seq_len > 1 || t->obs_dim != c->imagined->obs_dim() || t->act_dim != c->imagined->act_dim())
+  if (t == nullptr || t->seq_len > 1 || t->obs_dim != c->imagined->obs_dim() || t->act_dim != c->imagined->act_dim()) {
+    c->error = "the imagined batch's shape does not match the task";
     return SIGLAB_E_INVALID_ARGUMENT;
+  }
   for (uint32_t i = 0; i < t->n; ++i) {
-    if (!std::isfinite(t->reward[i])) return SIGLAB_E_NUMERIC;
+    const char* bad = !std::isfinite(t->reward[i])                                      ? "reward"
+                      : !all_finite(t->obs + size_t(i) * t->obs_dim, t->obs_dim)         ? "obs"
+                      : !all_finite(t->next_obs + size_t(i) * t->obs_dim, t->obs_dim)    ? "next_obs"
+                      : !all_finite(t->act + size_t(i) * t->act_dim, t->act_dim)         ? "act"
+                                                                                         : nullptr;
+    if (bad) {
+      c->error = "imagined transition " + std::to_string(i) + " of " + std::to_string(t->n) + " has a non-finite " + bad;
+      return SIGLAB_E_NUMERIC;
+    }
+  }
+  for (uint32_t i = 0; i < t->n; ++i) {
     c->imagined->add(t->obs + size_t(i) * t->obs_dim, t->act + size_t(i) * t->act_dim, t->reward[i],
                      t->next_obs + size_t(i) * t->obs_dim, t->mask ? t->mask[i] : 1.0f, false, true);
   }
@@ -168,7 +189,7 @@ struct Trainer::State {
     for (float level : spec.reward_levels) max_abs_reward = std::max(max_abs_reward, double(std::fabs(level)));
     real_sampler_ctx = {&real, &rng, {}};
     start_sampler_ctx = {&real, &rng, {}};
-    sink_ctx = {&imagined, 0};
+    sink_ctx = {&imagined, 0, {}};
     real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
     start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
     policy_ctx = {&parts.algorithm, {}};
@@ -280,9 +301,12 @@ struct Trainer::State {
     t0 = Clock::now();
     try {
       parts.generator->imagine(start_sampler, policy, sink, t);
-    } catch (const std::exception& e) {
-      // A failure inside the policy callback is the algorithm's: say so with its own message.
+    } catch (const plugin::PluginError& e) {
+      // A failure inside the policy callback is the algorithm's: say so with its own message. One
+      // the sink refused is the generator's (its label leads the message): say what it sent.
       if (!policy_ctx.error.empty()) throw std::runtime_error(std::string(e.what()) + "; the policy said: " + policy_ctx.error);
+      if (!sink_ctx.error.empty())
+        throw plugin::PluginError(std::string(e.what()) + "; the host's sink refused it: " + sink_ctx.error, e.status());
       throw;
     }
     period_imagine_s += seconds_since(t0);

@@ -54,3 +54,18 @@ TEST_CASE("switch back is off by default and leaves the config's key as it was",
   // 200 + floor(0.5 * 800) = 600.
   CHECK(query_one(db, "SELECT env_steps FROM runs") == "600");
 }
+
+TEST_CASE("the sink refuses a non-finite imagined transition and the failure names the generator", "[e2e][sink]") {
+  TempDir d("sink-nan");
+  const std::string db = d.file("sink.db");
+  std::string c = config("");
+  c.replace(c.find(R"("again_from": 600})"), std::string(R"("again_from": 600})").size(), R"("again_from": 600, "nan_at": 150})");
+  const Result r = run_siglab({"run", write_config(d, c), "--db", db, "--plugin-dir", kFixtures, "--quiet"});
+  INFO(r.out);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("generator 'toggle': imagine:"));
+  CHECK_THAT(r.out, Catch::Contains("the host's sink refused it: imagined transition 0 of 1 has a non-finite next_obs"));
+  CHECK(query_one(db, "SELECT status FROM runs") == "failed");
+  CHECK(query_one(db, "SELECT MAX(value) FROM scalars WHERE key = 'buffer/imagined'") == "0.0");
+  CHECK(query_one(db, "SELECT timestep FROM events WHERE kind = 'nan_abort'") == "150");
+}
