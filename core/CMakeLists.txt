@@ -1,4 +1,5 @@
 add_subdirectory(abi)
+add_subdirectory(base)
 add_subdirectory(sdk)
 add_subdirectory(nn)
 add_subdirectory(rl)

@@ -31,7 +31,7 @@ endfunction()
 
 # Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
 add_subdirectory(fixtures)
-foreach(area unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/arm unit/sig unit/sweep unit/report
+foreach(area layering unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/arm unit/sig unit/sweep unit/report
              plugins e2e e2e/sig e2e/sweep e2e/report fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

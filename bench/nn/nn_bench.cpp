@@ -4,9 +4,9 @@
 //
 //   siglab_nn_bench [--quick]        (the build's plugin configuration: one thread)
 //   siglab_nn_bench_omp [--quick]    (the same code with OpenMP: 1 and 2 Eigen threads)
-#include "nn/adam.hpp"
-#include "nn/matrix.hpp"
-#include "nn/param_ops.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/nn/matrix.hpp>
+#include <siglab/nn/param_ops.hpp>
 #include "sac.hpp"
 #include "td3.hpp"
 

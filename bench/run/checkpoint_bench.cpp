@@ -9,7 +9,7 @@
 //   siglab_checkpoint_bench [timesteps timed=300] [repeats=3]
 #include "db/experiment_db.hpp"
 #include "plugin/registry.hpp"
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 #include "run/checkpoint.hpp"
 #include "run/session.hpp"
 #include "run/trainer.hpp"

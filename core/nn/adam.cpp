@@ -1,4 +1,4 @@
-#include "nn/adam.hpp"
+#include <siglab/nn/adam.hpp>
 
 #include <Eigen/Core>
 

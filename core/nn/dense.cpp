@@ -1,4 +1,4 @@
-#include "nn/dense.hpp"
+#include <siglab/nn/dense.hpp>
 
 namespace siglab::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/init.hpp"
+#include <siglab/nn/init.hpp>
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-#include "nn/mlp.hpp"
+#include <siglab/nn/mlp.hpp>
 
-#include "nn/init.hpp"
+#include <siglab/nn/init.hpp>
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "nn/param_ops.hpp"
+#include <siglab/nn/param_ops.hpp>
 
 #include <Eigen/Core>
 

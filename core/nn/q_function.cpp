@@ -1,4 +1,4 @@
-#include "nn/q_function.hpp"
+#include <siglab/nn/q_function.hpp>
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "nn/tanh_gaussian.hpp"
+#include <siglab/nn/tanh_gaussian.hpp>
 
 #include <cmath>
 #include <stdexcept>

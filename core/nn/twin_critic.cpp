@@ -1,7 +1,7 @@
-#include "nn/twin_critic.hpp"
+#include <siglab/nn/twin_critic.hpp>
 
-#include "nn/checkpoint.hpp"
-#include "nn/param_ops.hpp"
+#include <siglab/nn/checkpoint.hpp>
+#include <siglab/nn/param_ops.hpp>
 
 namespace siglab::nn {
 

@@ -1,4 +1,4 @@
-#include "rl/mc_returns.hpp"
+#include <siglab/rl/mc_returns.hpp>
 
 namespace siglab::rl {
 

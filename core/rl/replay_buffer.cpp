@@ -1,6 +1,6 @@
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 
-#include "rl/mc_returns.hpp"
+#include <siglab/rl/mc_returns.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // through siglab_host.report_scalar; the trainer reports its own the same way.
 #pragma once
 
-#include "nn/bytes.hpp"
+#include <siglab/base/bytes.hpp>
 
 #include <map>
 #include <span>

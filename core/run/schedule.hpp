@@ -6,7 +6,7 @@
 // success falls after the switch; a run may then switch again (adaptive, on fresh readiness).
 #pragma once
 
-#include "nn/bytes.hpp"
+#include <siglab/base/bytes.hpp>
 #include "run/run_config.hpp"
 
 #include <cmath>

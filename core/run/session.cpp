@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 
 namespace siglab::run {
 

@@ -1,6 +1,6 @@
 #include "run/trainer.hpp"
 
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 #include "run/demonstrations.hpp"
 #include "run/divergence.hpp"
 #include "run/schedule.hpp"

@@ -7,7 +7,7 @@
 // The log-probabilities are constants here (detached): only the critic's parameters get gradients.
 #pragma once
 
-#include "nn/q_function.hpp"
+#include <siglab/nn/q_function.hpp>
 
 namespace siglab::algorithms {
 

@@ -1,6 +1,6 @@
 #include "gqe.hpp"
 
-#include "rl/targets.hpp"
+#include <siglab/rl/targets.hpp>
 
 #include <string>
 

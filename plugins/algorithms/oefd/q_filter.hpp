@@ -4,7 +4,7 @@
 // over a batch of demonstration pairs (s_j, a_j).
 #pragma once
 
-#include "nn/matrix.hpp"
+#include <siglab/nn/matrix.hpp>
 
 namespace siglab::algorithms {
 

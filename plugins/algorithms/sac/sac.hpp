@@ -12,11 +12,11 @@
 //   5. targets <- (1 - tau) targets + tau critics, every target_update_interval updates
 #pragma once
 
-#include "nn/adam.hpp"
-#include "nn/matrix.hpp"
-#include "nn/mlp.hpp"
-#include "nn/tanh_gaussian.hpp"
-#include "nn/twin_critic.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/nn/matrix.hpp>
+#include <siglab/nn/mlp.hpp>
+#include <siglab/nn/tanh_gaussian.hpp>
+#include <siglab/nn/twin_critic.hpp>
 
 #include <siglab/sdk/components.hpp>
 #include <siglab/sdk/config.hpp>

@@ -1,8 +1,8 @@
 #include "td3.hpp"
 
-#include "nn/checkpoint.hpp"
-#include "nn/param_ops.hpp"
-#include "rl/targets.hpp"
+#include <siglab/nn/checkpoint.hpp>
+#include <siglab/nn/param_ops.hpp>
+#include <siglab/rl/targets.hpp>
 
 #include <algorithm>
 #include <cmath>

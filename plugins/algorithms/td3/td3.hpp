@@ -10,10 +10,10 @@
 //      gradients), then actor and critic targets move by tau
 #pragma once
 
-#include "nn/adam.hpp"
-#include "nn/matrix.hpp"
-#include "nn/mlp.hpp"
-#include "nn/twin_critic.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/nn/matrix.hpp>
+#include <siglab/nn/mlp.hpp>
+#include <siglab/nn/twin_critic.hpp>
 
 #include <siglab/sdk/components.hpp>
 #include <siglab/sdk/config.hpp>

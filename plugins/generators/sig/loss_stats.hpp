@@ -3,7 +3,7 @@
 // last `window` timesteps.
 #pragma once
 
-#include "nn/bytes.hpp"
+#include <siglab/base/bytes.hpp>
 
 #include <cstdint>
 #include <vector>

@@ -10,9 +10,9 @@
 // Inputs are the standardised next states (in x n, column per sample); Ssg owns the standardiser.
 #pragma once
 
-#include "nn/adam.hpp"
-#include "nn/checkpoint.hpp"
-#include "nn/mlp.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/nn/checkpoint.hpp>
+#include <siglab/nn/mlp.hpp>
 
 #include <cstdint>
 #include <vector>

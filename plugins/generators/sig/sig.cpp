@@ -1,6 +1,6 @@
 #include "sig.hpp"
 
-#include "nn/checkpoint.hpp"
+#include <siglab/nn/checkpoint.hpp>
 
 #include <nlohmann/json.hpp>
 

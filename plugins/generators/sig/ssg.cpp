@@ -1,6 +1,6 @@
 #include "ssg.hpp"
 
-#include "nn/checkpoint.hpp"
+#include <siglab/nn/checkpoint.hpp>
 
 #include <siglab/sdk/types.hpp>
 

@@ -17,8 +17,8 @@
 #include "reward_model.hpp"
 #include "standardizer.hpp"
 
-#include "nn/adam.hpp"
-#include "nn/mlp.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/nn/mlp.hpp>
 
 #include <siglab/abi/batch.h>
 

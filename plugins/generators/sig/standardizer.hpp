@@ -4,7 +4,7 @@
 // (older data weighs a little more, as it was sampled more often).
 #pragma once
 
-#include "nn/bytes.hpp"
+#include <siglab/base/bytes.hpp>
 
 #include <cstdint>
 #include <span>

@@ -1,5 +1,5 @@
 // Adam against a sequence computed by hand from the update rule (lr 0.1, defaults otherwise).
-#include "nn/adam.hpp"
+#include <siglab/nn/adam.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Parameter and optimiser save/load round trips; corrupted states are refused.
-#include "nn/checkpoint.hpp"
+#include <siglab/nn/checkpoint.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 #include "grad_check.hpp"
 #include "nn_test_util.hpp"
 
-#include "nn/mlp.hpp"
+#include <siglab/nn/mlp.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // Mlp (its flat vector also holds alignment padding, which has no gradient to check).
 #pragma once
 
-#include "nn/mlp.hpp"
+#include <siglab/nn/mlp.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 #include <vector>
 

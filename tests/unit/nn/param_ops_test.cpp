@@ -1,5 +1,5 @@
 // Soft target update, gradient-norm clipping, finiteness check.
-#include "nn/param_ops.hpp"
+#include <siglab/nn/param_ops.hpp>
 
 #include <catch2/catch.hpp>
 

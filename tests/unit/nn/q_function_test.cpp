@@ -2,7 +2,7 @@
 #include "grad_check.hpp"
 #include "nn_test_util.hpp"
 
-#include "nn/q_function.hpp"
+#include <siglab/nn/q_function.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 #include "grad_check.hpp"
 #include "nn_test_util.hpp"
 
-#include "nn/tanh_gaussian.hpp"
+#include <siglab/nn/tanh_gaussian.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // rl/targets.hpp on its own: TD target, terminal masks, the MCAC lower bound and NaN returns.
-#include "rl/targets.hpp"
+#include <siglab/rl/targets.hpp>
 
 #include <catch2/catch.hpp>
 

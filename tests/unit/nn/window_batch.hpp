@@ -2,7 +2,7 @@
 // with terminals, timeouts, a protected demo and an imagined trajectory, sampled as the trainer samples them.
 #pragma once
 
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 
 #include <siglab/sdk/random.hpp>
 

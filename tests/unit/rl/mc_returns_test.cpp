@@ -1,7 +1,7 @@
 // Monte Carlo returns as spec/algorithms.md defines them, against hand-computed values.
 #include <catch2/catch.hpp>
 
-#include "rl/mc_returns.hpp"
+#include <siglab/rl/mc_returns.hpp>
 
 TEST_CASE("a terminal episode: G_T = r_T, then r_t + gamma G_{t+1}", "[mc]") {
   const float r[3] = {-1, -1, 0}, m[3] = {1, 1, 0};

@@ -2,7 +2,7 @@
 // terminals and episode boundaries, and memory close to what its floats cost.
 #include <catch2/catch.hpp>
 
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 
 #include <cmath>
 #include <set>

@@ -1,4 +1,5 @@
-// siglab nn: a minimal byte writer/reader for checkpoint states. Values are written in the host's
+// siglab base: a minimal byte writer/reader for checkpoint states, shared by nn, rl, the trainer
+// and the plugins (still in namespace siglab::nn, where it began). Values are written in the host's
 // byte order (checkpoints resume on the machine kind that wrote them); every read is bounds-checked
 // so a truncated or foreign state fails loudly instead of loading garbage.
 #pragma once

@@ -1,4 +1,6 @@
-// siglab SDK: a small, fast, platform-independent RNG (xoshiro256++ seeded by splitmix64).
+// siglab base: a small, fast, platform-independent RNG (xoshiro256++ seeded by splitmix64), the
+// SDK's sdk::Rng (also reached as <siglab/sdk/random.hpp>). Its own header-only target so that
+// siglab::nn and siglab::rl draw from it without depending on the SDK.
 // std::uniform_real_distribution and std::normal_distribution differ between standard libraries,
 // so golden-hash determinism tests would not travel; these formulas are fixed here.
 #pragma once

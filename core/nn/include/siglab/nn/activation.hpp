@@ -2,7 +2,7 @@
 // own output so backward needs no pre-activation copy (ReLU: y > 0; tanh: 1 - y^2).
 #pragma once
 
-#include "nn/matrix.hpp"
+#include <siglab/nn/matrix.hpp>
 
 #include <stdexcept>
 #include <string>

@@ -2,11 +2,11 @@
 // and checked, so a state from a network of another shape is refused rather than misread.
 #pragma once
 
-#include "nn/adam.hpp"
-#include "nn/bytes.hpp"
-#include "nn/mlp.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/base/bytes.hpp>
+#include <siglab/nn/mlp.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 #include <array>
 #include <cstring>

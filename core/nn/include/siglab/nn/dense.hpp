@@ -5,8 +5,8 @@
 // gradients at the same offsets in its flat gradient vector.
 #pragma once
 
-#include "nn/activation.hpp"
-#include "nn/matrix.hpp"
+#include <siglab/nn/activation.hpp>
+#include <siglab/nn/matrix.hpp>
 
 #include <cstddef>
 

@@ -2,9 +2,9 @@
 // network on every platform. Entries are drawn in PyTorch's order (weight row by row, then bias).
 #pragma once
 
-#include "nn/dense.hpp"
+#include <siglab/nn/dense.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 namespace siglab::nn {
 

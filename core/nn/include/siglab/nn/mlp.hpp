@@ -6,10 +6,10 @@
 // loss flows through the critic, a model loss through another network.
 #pragma once
 
-#include "nn/dense.hpp"
-#include "nn/matrix.hpp"
+#include <siglab/nn/dense.hpp>
+#include <siglab/nn/matrix.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 #include <span>
 #include <vector>

@@ -3,7 +3,7 @@
 // hidden layers, and keeps the first layer one GEMM.
 #pragma once
 
-#include "nn/mlp.hpp"
+#include <siglab/nn/mlp.hpp>
 
 namespace siglab::nn {
 

@@ -6,9 +6,9 @@
 // is the exact log-density of a only up to that term.
 #pragma once
 
-#include "nn/matrix.hpp"
+#include <siglab/nn/matrix.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 namespace siglab::nn {
 

@@ -11,12 +11,12 @@
 // Extra critic losses (CQL's conservative term) add their gradients to critic(i) before step().
 #pragma once
 
-#include "nn/adam.hpp"
-#include "nn/bytes.hpp"
-#include "nn/init.hpp"
-#include "nn/q_function.hpp"
+#include <siglab/nn/adam.hpp>
+#include <siglab/base/bytes.hpp>
+#include <siglab/nn/init.hpp>
+#include <siglab/nn/q_function.hpp>
 
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 #include <array>
 #include <vector>

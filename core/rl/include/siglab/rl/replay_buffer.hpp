@@ -3,10 +3,10 @@
 // sampling of single transitions or of windows of consecutive steps of one trajectory.
 #pragma once
 
-#include "nn/bytes.hpp"
+#include <siglab/base/bytes.hpp>
 
 #include <siglab/abi/batch.h>
-#include <siglab/sdk/random.hpp>
+#include <siglab/base/random.hpp>
 
 #include <cstddef>
 #include <cstdint>
