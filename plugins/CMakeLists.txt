@@ -1,9 +1,7 @@
-# Built-in plugins. Each folder joins the build once it has a CMakeLists.txt.
+# Built-in plugins. Each must exist: a missing folder is a configure error (tests link their cores).
 # odekit is the shared ODE toolkit the physical tasks link (a static library, not a plugin).
 foreach(dir envs/odekit envs/pendulum envs/navigation envs/extraction envs/push envs/lift envs/door
-            algorithms/random algorithms/sac algorithms/td3 algorithms/gqe algorithms/oefd algorithms/cql
+            algorithms/random algorithms/common algorithms/sac algorithms/td3 algorithms/gqe algorithms/oefd algorithms/cql
             generators/sig)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -21,7 +21,8 @@ if(OpenMP_CXX_FOUND)
   add_executable(siglab_nn_bench_omp nn_bench.cpp ${_sources})
   target_include_directories(siglab_nn_bench_omp PRIVATE ${PROJECT_SOURCE_DIR}/core/base/include
     ${PROJECT_SOURCE_DIR}/core/nn/include ${PROJECT_SOURCE_DIR}/core/rl/include
-    ${PROJECT_SOURCE_DIR}/plugins/algorithms/sac ${PROJECT_SOURCE_DIR}/plugins/algorithms/td3)
+    ${PROJECT_SOURCE_DIR}/plugins/algorithms/common ${PROJECT_SOURCE_DIR}/plugins/algorithms/sac
+    ${PROJECT_SOURCE_DIR}/plugins/algorithms/td3)
   target_link_libraries(siglab_nn_bench_omp PRIVATE Eigen3::Eigen siglab::sdk nlohmann_json::nlohmann_json
                                                     OpenMP::OpenMP_CXX)
   get_target_property(_opts siglab_nn INTERFACE_COMPILE_OPTIONS)

@@ -86,13 +86,13 @@ int main(int argc, char** argv) {
     int64_t t = 0;
     for (const std::vector<int>& hidden : {std::vector<int>{256, 256}, std::vector<int>{64, 64}}) {
       const std::string h = std::to_string(hidden[0]) + "/" + std::to_string(hidden[1]);
-      algorithms::SacConfig sc;
+      algorithms::SacConfig sc = algorithms::SacConfig::defaults();
       sc.hidden = hidden;
       Windows one(256, 1, od, ad);
       algorithms::Sac sac(sc, od, ad, 1);
       row("sac", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { sac.update(one.view, nullptr, t++); }, 0.5));
       for (uint32_t n : {8u, 16u, 32u}) {
-        algorithms::GqeConfig gc;
+        algorithms::GqeConfig gc = algorithms::GqeConfig::defaults();
         gc.sac = sc;
         gc.n = n;
         algorithms::Gqe gqe(gc, od, ad, 1);
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
         row("gqe", "batch 256 x n " + std::to_string(n) + ", hidden " + h, od, ad,
             seconds_per_call([&] { gqe.update(w.view, nullptr, t++); }, 0.5));
       }
-      algorithms::OefdConfig oc;
+      algorithms::OefdConfig oc = algorithms::OefdConfig::defaults();
       oc.td3.hidden = hidden;
       algorithms::Oefd oefd(oc, od, ad, 1);
       Windows demos(128, 1, od, ad);
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
           seconds_per_call([&] { oefd.update(one.view, &demos.view, t++); }, 0.5));
     }
     for (const uint32_t batch : {1024u, 256u}) {
-      algorithms::CqlConfig cc;  // hidden 32/32, N = 10
+      algorithms::CqlConfig cc = algorithms::CqlConfig::defaults();  // hidden 32/32, N = 10
       cc.sac.batch_size = batch;
       algorithms::Cql cql(cc, od, ad, 1);
       Windows b(batch, 1, od, ad);

@@ -222,12 +222,12 @@ void algorithm_table(const std::vector<int>& threads) {
     for (const auto& d : dims) {
       Batch b(256, d[0], d[1]);
       const Flops fl = count_flops(d[0], d[1], 256, 256);
-      algorithms::Sac sac(algorithms::SacConfig{}, d[0], d[1], 1);
+      algorithms::Sac sac(algorithms::SacConfig::defaults(), d[0], d[1], 1);
       int64_t t = 0;
       const double ts = seconds_per_call([&] { sac.update(b.view, nullptr, t++); }, 1.0);
       std::printf("%-5s %2d/%-3d %7d %10.3f %10.1f %12.3f %10.1f\n", "sac", d[0], d[1], Eigen::nbThreads(), ts * 1e3,
                   1.0 / ts, fl.sac / 1e9, fl.sac / ts / 1e9);
-      algorithms::Td3 td3(algorithms::Td3Config{}, d[0], d[1], 1);
+      algorithms::Td3 td3(algorithms::Td3Config::defaults(), d[0], d[1], 1);
       const double tt = seconds_per_call([&] { td3.update(b.view, nullptr, t++); }, 1.0);
       std::printf("%-5s %2d/%-3d %7d %10.3f %10.1f %12.3f %10.1f\n", "td3", d[0], d[1], Eigen::nbThreads(), tt * 1e3,
                   1.0 / tt, fl.td3 / 1e9, fl.td3 / tt / 1e9);
@@ -240,7 +240,7 @@ void sac_phases() {
   Eigen::setNbThreads(1);
   for (const auto& d : {std::array<int, 2>{3, 1}, std::array<int, 2>{42, 7}}) {
     Batch b(256, d[0], d[1]);
-    algorithms::Sac sac(algorithms::SacConfig{}, d[0], d[1], 1);
+    algorithms::Sac sac(algorithms::SacConfig::defaults(), d[0], d[1], 1);
     sac.compute_target(b.view);
     const double t_target = seconds_per_call([&] { sac.compute_target(b.view); }, 0.3);
     const double t_critic = seconds_per_call([&] { sac.critic_loss(b.view); }, 0.3);

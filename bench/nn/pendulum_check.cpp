@@ -165,10 +165,10 @@ int main(int argc, char** argv) {
   for (int s = 1; s <= seeds; ++s) {
     double final_return;
     if (algo == "sac") {
-      algorithms::Sac a(algorithms::SacConfig{}, 3, 1, s);
+      algorithms::Sac a(algorithms::SacConfig::defaults(), 3, 1, s);
       final_return = run(a, c, s, steps, warmup);
     } else {
-      algorithms::Td3 a(algorithms::Td3Config{}, 3, 1, s);
+      algorithms::Td3 a(algorithms::Td3Config::defaults(), 3, 1, s);
       final_return = run(a, c, s, steps, warmup);
     }
     solved += final_return > -200;

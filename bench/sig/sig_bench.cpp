@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   const Data data = synthetic(rng);
   const siglab_batch batch = data.batch();
 
-  algorithms::Sac sac(algorithms::SacConfig{}, kObs, kAct, 2);
+  algorithms::Sac sac(algorithms::SacConfig::defaults(), kObs, kAct, 2);
   sdk::Rng init(3);
   sig::Ssg ssg(sig::SsgOptions{}, kObs, kAct, init);
   // Lift's levels: -1 (not lifted), 0 (lifted, terminal). eps0 is widened so that the untrained

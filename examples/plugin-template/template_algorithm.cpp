@@ -3,8 +3,11 @@
 // Steps:
 //   1. Derive one class from siglab::sdk::Algorithm (or sdk::Env, sdk::Generator).
 //   2. Give it the four static strings: name (unique, [a-z0-9_-]), version, description, and the
-//      JSON Schema of its config. The host validates the user's config against it and fills the
-//      defaults, so the constructor may read every declared key with ctx.config().at(...).
+//      JSON Schema of its config. The host validates the user's config against it; read it with
+//      sdk::ConfigReader, which takes a missing key's value from the schema's "default", so each
+//      default is written once, in the schema. Write the schema in a raw string with a named
+//      delimiter, R"schema( ... )schema": with a bare R"( ... )" a `)"` inside a description
+//      ends the string early, and the compiler then reports an abstract class instead.
 //   3. Write the constructor (const siglab::sdk::Context&): config, seed, the task's spec.
 //   4. Override info() (what the trainer should feed it), act() and update().
 //   5. Report losses with siglab::sdk::Host::report; they land in the database's scalars table.
@@ -14,6 +17,7 @@
 //
 // This one is deliberately simple: it acts with Gaussian noise around a running mean of the
 // actions it was trained on (so it does not learn a task) and reports the batch reward mean.
+#include <siglab/sdk/config.hpp>
 #include <siglab/sdk/plugin.hpp>
 #include <siglab/sdk/random.hpp>
 
@@ -27,17 +31,19 @@ class TemplateAlgorithm final : public siglab::sdk::Algorithm {
   static constexpr const char* name = "template";
   static constexpr const char* version = "1.0.0";
   static constexpr const char* description = "out-of-tree template: Gaussian actions around the mean replayed action";
-  static constexpr const char* config_schema = R"({
+  static constexpr const char* config_schema = R"schema({
     "type": "object", "additionalProperties": false,
     "properties": {
       "noise": {"type": "number", "default": 0.3, "minimum": 0, "description": "action noise std"},
       "batch_size": {"type": "integer", "default": 64, "minimum": 1, "maximum": 65536}
-    }})";
+    }})schema";
 
   explicit TemplateAlgorithm(const siglab::sdk::Context& ctx)
-      : act_dim_(ctx.env_spec().act_dim), noise_(ctx.config().at("noise").get<double>()),
-        batch_size_(ctx.config().at("batch_size").get<uint32_t>()), mean_(act_dim_, 0.0f), rng_(ctx.seed()),
-        host_(ctx.host()) {}
+      : act_dim_(ctx.env_spec().act_dim), mean_(act_dim_, 0.0f), rng_(ctx.seed()), host_(ctx.host()) {
+    const siglab::sdk::ConfigReader config(ctx.config(), name, config_schema);  // unknown keys refused
+    noise_ = config.get<double>("noise");
+    batch_size_ = config.get<uint32_t>("batch_size");
+  }
 
   siglab::sdk::AlgorithmInfo info() const override {
     siglab::sdk::AlgorithmInfo i;
@@ -64,9 +70,9 @@ class TemplateAlgorithm final : public siglab::sdk::Algorithm {
 
  private:
   uint32_t act_dim_;
-  double noise_;
-  uint32_t batch_size_;
   std::vector<float> mean_;
+  double noise_ = 0.0;
+  uint32_t batch_size_ = 0;
   siglab::sdk::Rng rng_;
   siglab::sdk::Host host_;
 };

@@ -1,4 +1,4 @@
-// CQL(H)'s conservative term for one critic (Kumar et al. 2020; algorithms.md, "CQL"):
+// CQL(H)'s conservative term for one critic (Kumar et al. 2020):
 //   L_cql = weight * ( E_s[ T logsumexp_k( v_k(s) / T ) ] - E_s[ Q(s, a_data) ] )
 // where for each state s the 3N values v_k are
 //   Q(s, a_unif) + |A| ln 2          N uniform actions on [-1,1]^A (minus their log-density)

@@ -24,23 +24,14 @@ const std::string kSchema = sdk::extend_schema(Sac::config_schema, R"json({
 
 const char* const Cql::config_schema = kSchema.c_str();
 
-CqlConfig::CqlConfig() {
-  sac.hidden = {32, 32};
-  sac.batch_size = 1024;
-  sac.alpha = 1.0f;
-  sac.auto_alpha = true;
-  sac.critic_grad_clip = 1.0f;
-  sac.use_demos = true;
-  sac.pretrain_updates = 10000;
-}
 
 CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "cql", Cql::config_schema);
   CqlConfig c;
-  c.sac = SacConfig::read(r, c.sac);
-  c.weight = r.get("cql_weight", c.weight);
-  c.samples = r.get("cql_samples", c.samples);
-  c.temperature = r.get("cql_temperature", c.temperature);
+  c.sac = SacConfig::read(r);
+  r.read("cql_weight", c.weight);
+  r.read("cql_samples", c.samples);
+  r.read("cql_temperature", c.temperature);
   r.require(c.sac.auto_alpha, "auto_alpha must stay true: CQL tunes alpha");
   r.require(c.weight >= 0, "cql_weight must be >= 0");
   r.require(c.samples >= 1 && c.samples <= 1000, "cql_samples must be in 1..1000");

@@ -1,4 +1,4 @@
-// CQL(H) on SAC (Kumar et al. 2020; algorithms.md, "CQL"): SAC with automatic alpha, plus for each
+// CQL(H) on SAC (Kumar et al. 2020): SAC with automatic alpha, plus for each
 // critic the conservative term of conservative_penalty.hpp (N action samples per state), its
 // gradients added to the critic's MSE before a gradient-norm clip. Defaults are the public code's:
 // hidden 32/32, batch 1024, clip 1, 10,000 pretraining updates on the demonstrations, then online.
@@ -11,13 +11,14 @@
 namespace siglab::algorithms {
 
 struct CqlConfig {
-  SacConfig sac;             // CQL's defaults (the constructor sets them)
-  float weight = 1.0f;       // weight of the conservative term
-  uint32_t samples = 10;     // N action samples per state and kind
-  float temperature = 1.0f;  // of the logsumexp
+  SacConfig sac;             // with CQL's defaults (its schema patches SAC's)
+  float weight{};       // weight of the conservative term
+  uint32_t samples{};     // N action samples per state and kind
+  float temperature{};  // of the logsumexp
 
-  CqlConfig();
+  // Values: the schema (config_schema), the one place a default is written.
   static CqlConfig from_json(const nlohmann::json& j);
+  static CqlConfig defaults() { return from_json(nlohmann::json::object()); }
 };
 
 class Cql final : public Sac {

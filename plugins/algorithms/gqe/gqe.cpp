@@ -20,9 +20,9 @@ const char* const Gqe::config_schema = kSchema.c_str();
 GqeConfig GqeConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "gqe", Gqe::config_schema);
   GqeConfig c;
-  c.sac = SacConfig::read(r, SacConfig{});
-  c.n = r.get("n", c.n);
-  c.lambda = r.get("lambda", c.lambda);
+  c.sac = SacConfig::read(r);
+  r.read("n", c.n);
+  r.read("lambda", c.lambda);
   r.require(c.n >= 1 && c.n <= 1024, "n must be in 1..1024");
   r.require(c.lambda >= 0 && c.lambda <= 1, "lambda must be in [0, 1]");
   return c;

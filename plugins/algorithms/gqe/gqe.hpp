@@ -1,4 +1,4 @@
-// GQE: SAC with a lambda-return critic target (algorithms.md, "GQE"). The host hands it windows
+// GQE: SAC with a lambda-return critic target (docs/architecture.md, "The algorithms, and what they share"). The host hands it windows
 // of n consecutive steps of one stored trajectory (info().seq_len = n; real and imagined alike),
 // every step's soft value V(s'_k) = min_i Qbar_i(s'_k, a') - alpha log pi(a'|s'_k), a' ~ pi(s'_k)
 // is bootstrapped, and the target is rl::lambda_return_target over the window (MCAC: its first
@@ -11,10 +11,12 @@ namespace siglab::algorithms {
 
 struct GqeConfig {
   SacConfig sac;
-  uint32_t n = 16;      // window length (steps per target)
-  float lambda = 0.9f;  // lambda of the lambda-return
+  uint32_t n{};      // window length (steps per target)
+  float lambda{};  // lambda of the lambda-return
 
+  // Values: the schema (config_schema), the one place a default is written.
   static GqeConfig from_json(const nlohmann::json& j);
+  static GqeConfig defaults() { return from_json(nlohmann::json::object()); }
 };
 
 class Gqe final : public Sac {

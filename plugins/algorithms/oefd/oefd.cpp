@@ -21,10 +21,10 @@ const char* const Oefd::config_schema = kSchema.c_str();
 OefdConfig OefdConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "oefd", Oefd::config_schema);
   OefdConfig c;
-  c.td3 = Td3Config::read(r, c.td3);
-  c.demo_batch_size = r.get("demo_batch_size", c.demo_batch_size);
-  c.bc_weight = r.get("bc_weight", c.bc_weight);
-  c.bc_decay = r.get("bc_decay", c.bc_decay);
+  c.td3 = Td3Config::read(r);
+  r.read("demo_batch_size", c.demo_batch_size);
+  r.read("bc_weight", c.bc_weight);
+  r.read("bc_decay", c.bc_decay);
   r.require(c.td3.use_demos, "use_demos must stay true: the behaviour-cloning loss samples demonstrations");
   r.require(c.demo_batch_size >= 1, "demo_batch_size must be >= 1");
   r.require(c.bc_weight >= 0, "bc_weight must be >= 0");

@@ -1,5 +1,5 @@
 // OEFD (Nair et al. 2018): TD3 plus demonstrations and a behaviour-cloning term on the actor with
-// the Q-filter (algorithms.md, "OEFD"). Every update the host hands it demo_batch_size
+// the Q-filter (Nair et al. 2018; docs/architecture.md). Every update the host hands it demo_batch_size
 // demonstration transitions (info().demo_batch_size); every actor update adds
 //   lambda_BC * L_BC,   lambda_BC = bc_weight * bc_decay^(critic updates so far)
 // to TD3's -mean Q1(s, pi(s)) (q_filter.hpp). Critics, targets and MCAC are TD3's.
@@ -12,12 +12,13 @@ namespace siglab::algorithms {
 
 struct OefdConfig {
   Td3Config td3;  // with use_demos on
-  uint32_t demo_batch_size = 128;
-  float bc_weight = 1.0f;  // lambda_BC
-  float bc_decay = 1.0f;   // multiplies lambda_BC once per update (1: constant)
+  uint32_t demo_batch_size{};
+  float bc_weight{};  // lambda_BC
+  float bc_decay{};   // multiplies lambda_BC once per update (1: constant)
 
-  OefdConfig() { td3.use_demos = true; }
+  // Values: the schema (config_schema), the one place a default is written.
   static OefdConfig from_json(const nlohmann::json& j);
+  static OefdConfig defaults() { return from_json(nlohmann::json::object()); }
 };
 
 class Oefd final : public Td3 {

@@ -1,4 +1,4 @@
-// OEFD's behaviour-cloning loss with the Q-filter (Nair et al. 2018; algorithms.md, "OEFD"):
+// OEFD's behaviour-cloning loss with the Q-filter (Nair et al. 2018):
 //   l_j = ||pi(s_j) - a_j||^2,  f_j = 1[Q1(s_j, a_j) > Q1(s_j, pi(s_j))]  (no gradient through f)
 //   L_BC = sum_j l_j f_j / sum_j f_j   (0 when no sample passes the filter)
 // over a batch of demonstration pairs (s_j, a_j).

@@ -1,5 +1,7 @@
 #include "sac.hpp"
 
+#include "actor_critic.hpp"
+
 #include <siglab/nn/checkpoint.hpp>
 #include <siglab/nn/param_ops.hpp>
 #include <siglab/rl/targets.hpp>
@@ -14,66 +16,44 @@ using nn::ConstMatMap;
 using nn::MatMap;
 using sdk::Error;
 
-const char* const Sac::config_schema = R"json({
+namespace {
+constexpr auto kSacSchema = join_literals(R"json({
   "type": "object",
   "additionalProperties": false,
-  "properties": {
-    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
-    "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
-    "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
+  "properties": {)json", kActorCriticSchemaKeys, R"json(,
     "alpha_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of log alpha (auto_alpha)"},
-    "gamma": {"type": "number", "default": 0.99, "minimum": 0, "maximum": 1, "description": "discount"},
-    "tau": {"type": "number", "default": 0.005, "minimum": 0, "maximum": 1, "description": "soft target update rate"},
     "alpha": {"type": "number", "default": 0.2, "minimum": 0, "description": "entropy temperature; the initial value with auto_alpha"},
     "auto_alpha": {"type": "boolean", "default": false, "description": "tune alpha towards target_entropy"},
     "target_entropy": {"type": "number", "description": "entropy target of auto_alpha; default -act_dim"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "transitions per update"},
     "target_update_interval": {"type": "integer", "default": 1, "minimum": 1, "maximum": 100000, "description": "updates between soft target updates"},
-    "critic_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max joint gradient norm of the critics; 0 disables"},
-    "actor_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max gradient norm of the actor; 0 disables"},
-    "mcac": {"type": "boolean", "default": false, "description": "Monte Carlo augmented targets y = max(y, G_t); also asks for demos"},
-    "use_demos": {"type": "boolean", "default": false, "description": "seed the replay buffer with demonstrations (implied by mcac)"},
-    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "updates on demonstrations alone before the online loop"},
     "actor_init": {"type": "string", "enum": ["xavier", "pytorch"], "default": "xavier", "description": "actor initialiser"},
     "critic_init": {"type": "string", "enum": ["xavier", "pytorch"], "default": "pytorch", "description": "critic initialiser"}
   }
-})json";
+})json");
+}  // namespace
+
+const char* const Sac::config_schema = kSacSchema.data();
 
 namespace {
 std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
 }  // namespace
 
-SacConfig SacConfig::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "sac", Sac::config_schema), SacConfig{}); }
+SacConfig SacConfig::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "sac", Sac::config_schema)); }
 
-SacConfig SacConfig::read(const sdk::ConfigReader& r, SacConfig c) {
-  c.hidden = r.widths("hidden", c.hidden);
-  c.actor_lr = r.get("actor_lr", c.actor_lr);
-  c.critic_lr = r.get("critic_lr", c.critic_lr);
-  c.alpha_lr = r.get("alpha_lr", c.alpha_lr);
-  c.gamma = r.get("gamma", c.gamma);
-  c.tau = r.get("tau", c.tau);
-  c.alpha = r.get("alpha", c.alpha);
-  c.auto_alpha = r.get("auto_alpha", c.auto_alpha);
-  if (r.has("target_entropy")) c.target_entropy = r.get("target_entropy", 0.0f);
-  c.batch_size = r.get("batch_size", c.batch_size);
-  c.target_update_interval = r.get("target_update_interval", c.target_update_interval);
-  c.critic_grad_clip = r.get("critic_grad_clip", c.critic_grad_clip);
-  c.actor_grad_clip = r.get("actor_grad_clip", c.actor_grad_clip);
-  c.mcac = r.get("mcac", c.mcac);
-  c.use_demos = r.get("use_demos", c.use_demos);
-  c.pretrain_updates = r.get("pretrain_updates", c.pretrain_updates);
+SacConfig SacConfig::read(const sdk::ConfigReader& r) {
+  SacConfig c;
+  read_actor_critic_keys(r, c);
+  r.read("alpha_lr", c.alpha_lr);
+  r.read("alpha", c.alpha);
+  r.read("auto_alpha", c.auto_alpha);
+  c.target_entropy = r.get_optional<float>("target_entropy");
+  r.read("target_update_interval", c.target_update_interval);
   const std::initializer_list<std::pair<const char*, nn::Init>> inits = {{"xavier", nn::Init::xavier_uniform},
                                                                          {"pytorch", nn::Init::pytorch_default}};
-  c.actor_init = r.choice("actor_init", c.actor_init, inits);
-  c.critic_init = r.choice("critic_init", c.critic_init, inits);
-  r.require(c.gamma >= 0 && c.gamma <= 1, "gamma must be in [0, 1]");
-  r.require(c.tau >= 0 && c.tau <= 1, "tau must be in [0, 1]");
-  r.require(c.actor_lr >= 0 && c.critic_lr >= 0 && c.alpha_lr >= 0, "learning rates must be >= 0");
-  r.require(c.alpha >= 0, "alpha must be >= 0");
+  c.actor_init = r.choice("actor_init", inits);
+  c.critic_init = r.choice("critic_init", inits);
+  // Ranges are the schema's (the reader checks them); what spans two keys is checked here.
   r.require(!c.auto_alpha || c.alpha > 0, "auto_alpha needs alpha > 0 (its initial value)");
-  r.require(c.batch_size >= 1, "batch_size must be >= 1");
-  r.require(c.target_update_interval >= 1, "target_update_interval must be >= 1");
-  r.require(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0, "gradient clips must be >= 0");
   return c;
 }
 
@@ -95,15 +75,7 @@ Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const
   alpha_ = config.alpha;
 }
 
-sdk::AlgorithmInfo Sac::info() const {
-  sdk::AlgorithmInfo i;
-  i.batch_size = config_.batch_size;
-  i.seq_len = 1;
-  i.wants_demos = config_.mcac || config_.use_demos;
-  i.pretrain_updates = config_.pretrain_updates;
-  i.mc_returns = config_.mcac;
-  return i;
-}
+sdk::AlgorithmInfo Sac::info() const { return actor_critic_info(config_, 1); }
 
 void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
   const int cols = static_cast<int>(n);
@@ -118,12 +90,7 @@ void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
 }
 
 void Sac::check_batch(const siglab_batch& b) const {
-  if (b.n == 0 || b.seq_len != info().seq_len || static_cast<int>(b.obs_dim) != obs_dim_ ||
-      static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask ||
-      (b.seq_len > 1 && !b.valid))
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: batch with missing arrays or the wrong dims");
-  if (config_.mcac && !b.mc_return)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: mcac needs mc_return in the batch");
+  check_actor_critic_batch(b, obs_dim_, act_dim_, info().seq_len, config_.mcac, name_of());
 }
 
 ConstMatMap Sac::first_steps(const float* rows, int dim, const siglab_batch& b) {
@@ -219,29 +186,21 @@ constexpr uint32_t kMagic = 0x31434153;  // "SAC1"
 }
 
 std::vector<uint8_t> Sac::save_state() const {
-  nn::ByteWriter w;
-  w.put(kMagic);
-  w.put<int32_t>(obs_dim_);
-  w.put<int32_t>(act_dim_);
-  nn::save_params(w, actor_);
-  critics_.save_networks(w);
-  nn::save_adam(w, actor_opt_);
-  critics_.save_optimisers(w);
-  w.put_array(std::span<const float>(log_alpha_));
-  nn::save_adam(w, alpha_opt_);
-  w.put(alpha_);
-  w.put(updates_);
-  nn::save_rng(w, rng_);
-  return w.take();
+  return save_framed_state(kMagic, obs_dim_, act_dim_, [&](nn::ByteWriter& w) {
+    nn::save_params(w, actor_);
+    critics_.save_networks(w);
+    nn::save_adam(w, actor_opt_);
+    critics_.save_optimisers(w);
+    w.put_array(std::span<const float>(log_alpha_));
+    nn::save_adam(w, alpha_opt_);
+    w.put(alpha_);
+    w.put(updates_);
+    nn::save_rng(w, rng_);
+  });
 }
 
 void Sac::load_state(std::span<const uint8_t> bytes) {
-  try {
-    nn::ByteReader r(bytes);
-    if (r.get<uint32_t>() != kMagic) throw std::runtime_error("not a SAC state");
-    if (r.get<int32_t>() != obs_dim_ || r.get<int32_t>() != act_dim_)
-      throw std::runtime_error("state of a task with other dimensions");
-    // Read into a copy so a failed load leaves this instance as it was.
+  load_framed_state(*this, bytes, kMagic, "SAC", obs_dim_, act_dim_, name_of(), [&](nn::ByteReader& r) {
     Sac next = *this;
     nn::load_params(r, next.actor_);
     next.critics_.load_networks(r);
@@ -252,11 +211,8 @@ void Sac::load_state(std::span<const uint8_t> bytes) {
     next.alpha_ = r.get<float>();
     next.updates_ = r.get<int64_t>();
     nn::load_rng(r, next.rng_);
-    if (!r.done()) throw std::runtime_error("trailing bytes");
-    *this = std::move(next);
-  } catch (const std::runtime_error& e) {
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " load_state: " + e.what());
-  }
+    return next;
+  });
 }
 
 }  // namespace siglab::algorithms

@@ -1,4 +1,4 @@
-// Soft Actor-Critic (Haarnoja et al. 2018), as algorithms.md specifies: twin critics with target
+// Soft Actor-Critic (Haarnoja et al. 2018), as docs/architecture.md describes: twin critics with target
 // copies, a tanh-Gaussian actor, fixed or automatically tuned temperature, and MCAC as an option
 // of the shared critic target (rl/targets.hpp).
 //
@@ -29,30 +29,32 @@
 namespace siglab::algorithms {
 
 struct SacConfig {
-  std::vector<int> hidden{256, 256};
-  float actor_lr = 3e-4f;
-  float critic_lr = 3e-4f;
-  float alpha_lr = 3e-4f;
-  float gamma = 0.99f;
-  float tau = 0.005f;
-  float alpha = 0.2f;  // the fixed temperature, or the initial one with auto_alpha
-  bool auto_alpha = false;
+  std::vector<int> hidden;
+  float actor_lr{};
+  float critic_lr{};
+  float alpha_lr{};
+  float gamma{};
+  float tau{};
+  float alpha{};  // the fixed temperature, or the initial one with auto_alpha
+  bool auto_alpha{};
   std::optional<float> target_entropy;  // default -|A|
-  uint32_t batch_size = 256;
-  uint32_t target_update_interval = 1;
-  float critic_grad_clip = 0.0f;  // max joint gradient norm of both critics; 0: off
-  float actor_grad_clip = 0.0f;   // 0: off
-  bool mcac = false;
-  bool use_demos = false;
-  uint32_t pretrain_updates = 0;
-  nn::Init actor_init = nn::Init::xavier_uniform;
-  nn::Init critic_init = nn::Init::pytorch_default;
+  uint32_t batch_size{};
+  uint32_t target_update_interval{};
+  float critic_grad_clip{};  // max joint gradient norm of both critics; 0: off
+  float actor_grad_clip{};   // 0: off
+  bool mcac{};
+  bool use_demos{};
+  uint32_t pretrain_updates{};
+  nn::Init actor_init{};
+  nn::Init critic_init{};
 
-  // Reads a validated config; a missing key takes the default above. Throws sdk::Error
-  // (SIGLAB_E_BAD_CONFIG) on an unknown key or a value out of range.
+  // Reads a config against Sac::config_schema; a missing key takes the schema's default (the one
+  // place a default is written). Throws sdk::Error (SIGLAB_E_BAD_CONFIG) on an unknown key or a
+  // value out of range.
   static SacConfig from_json(const nlohmann::json& j);
-  // The SAC keys of a config whose schema extends SAC's (GQE, CQL); defaults from `base`.
-  static SacConfig read(const sdk::ConfigReader& r, SacConfig base);
+  static SacConfig defaults() { return from_json(nlohmann::json::object()); }
+  // The SAC keys of a config whose schema extends SAC's (GQE, CQL), with that schema's defaults.
+  static SacConfig read(const sdk::ConfigReader& r);
 };
 
 // Not final: GQE (another critic target) and CQL (a critic penalty) are SAC with one step changed,

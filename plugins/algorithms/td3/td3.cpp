@@ -1,5 +1,7 @@
 #include "td3.hpp"
 
+#include "actor_critic.hpp"
+
 #include <siglab/nn/checkpoint.hpp>
 #include <siglab/nn/param_ops.hpp>
 #include <siglab/rl/targets.hpp>
@@ -14,28 +16,21 @@ using nn::ConstMatMap;
 using nn::MatMap;
 using sdk::Error;
 
-const char* const Td3::config_schema = R"json({
+namespace {
+constexpr auto kTd3Schema = join_literals(R"json({
   "type": "object",
   "additionalProperties": false,
-  "properties": {
-    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden layer widths of actor and critics (ReLU)"},
-    "actor_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of the actor"},
-    "critic_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of both critics"},
-    "gamma": {"type": "number", "default": 0.99, "minimum": 0, "maximum": 1, "description": "discount"},
-    "tau": {"type": "number", "default": 0.005, "minimum": 0, "maximum": 1, "description": "soft target update rate"},
+  "properties": {)json", kActorCriticSchemaKeys, R"json(,
     "policy_noise": {"type": "number", "default": 0.2, "minimum": 0, "description": "std of the target policy smoothing noise"},
     "noise_clip": {"type": "number", "default": 0.5, "minimum": 0, "description": "clip of the target policy smoothing noise"},
     "exploration_noise": {"type": "number", "default": 0.1, "minimum": 0, "description": "std of the Gaussian acting noise (actions clipped to [-1,1])"},
     "policy_delay": {"type": "integer", "default": 2, "minimum": 1, "maximum": 1000, "description": "critic updates per actor and target update"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "transitions per update"},
-    "critic_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max joint gradient norm of the critics; 0 disables"},
-    "actor_grad_clip": {"type": "number", "default": 0, "minimum": 0, "description": "max gradient norm of the actor; 0 disables"},
-    "mcac": {"type": "boolean", "default": false, "description": "Monte Carlo augmented targets y = max(y, G_t); also asks for demos"},
-    "use_demos": {"type": "boolean", "default": false, "description": "seed the replay buffer with demonstrations (implied by mcac)"},
-    "pretrain_updates": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "updates on demonstrations alone before the online loop"},
     "init": {"type": "string", "enum": ["pytorch", "xavier"], "default": "pytorch", "description": "initialiser of all networks"}
   }
-})json";
+})json");
+}  // namespace
+
+const char* const Td3::config_schema = kTd3Schema.data();
 
 namespace {
 
@@ -45,33 +40,17 @@ float clampf(double x, double lo, double hi) { return static_cast<float>(std::mi
 
 }  // namespace
 
-Td3Config Td3Config::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "td3", Td3::config_schema), Td3Config{}); }
+Td3Config Td3Config::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "td3", Td3::config_schema)); }
 
-Td3Config Td3Config::read(const sdk::ConfigReader& r, Td3Config c) {
-  c.hidden = r.widths("hidden", c.hidden);
-  c.actor_lr = r.get("actor_lr", c.actor_lr);
-  c.critic_lr = r.get("critic_lr", c.critic_lr);
-  c.gamma = r.get("gamma", c.gamma);
-  c.tau = r.get("tau", c.tau);
-  c.policy_noise = r.get("policy_noise", c.policy_noise);
-  c.noise_clip = r.get("noise_clip", c.noise_clip);
-  c.exploration_noise = r.get("exploration_noise", c.exploration_noise);
-  c.policy_delay = r.get("policy_delay", c.policy_delay);
-  c.batch_size = r.get("batch_size", c.batch_size);
-  c.critic_grad_clip = r.get("critic_grad_clip", c.critic_grad_clip);
-  c.actor_grad_clip = r.get("actor_grad_clip", c.actor_grad_clip);
-  c.mcac = r.get("mcac", c.mcac);
-  c.use_demos = r.get("use_demos", c.use_demos);
-  c.pretrain_updates = r.get("pretrain_updates", c.pretrain_updates);
-  c.init = r.choice("init", c.init, {{"pytorch", nn::Init::pytorch_default}, {"xavier", nn::Init::xavier_uniform}});
-  r.require(c.gamma >= 0 && c.gamma <= 1, "gamma must be in [0, 1]");
-  r.require(c.tau >= 0 && c.tau <= 1, "tau must be in [0, 1]");
-  r.require(c.actor_lr >= 0 && c.critic_lr >= 0, "learning rates must be >= 0");
-  r.require(c.policy_noise >= 0 && c.noise_clip >= 0 && c.exploration_noise >= 0, "noise scales must be >= 0");
-  r.require(c.policy_delay >= 1, "policy_delay must be >= 1");
-  r.require(c.batch_size >= 1, "batch_size must be >= 1");
-  r.require(c.critic_grad_clip >= 0 && c.actor_grad_clip >= 0, "gradient clips must be >= 0");
-  return c;
+Td3Config Td3Config::read(const sdk::ConfigReader& r) {
+  Td3Config c;
+  read_actor_critic_keys(r, c);
+  r.read("policy_noise", c.policy_noise);
+  r.read("noise_clip", c.noise_clip);
+  r.read("exploration_noise", c.exploration_noise);
+  r.read("policy_delay", c.policy_delay);
+  c.init = r.choice<nn::Init>("init", {{"pytorch", nn::Init::pytorch_default}, {"xavier", nn::Init::xavier_uniform}});
+  return c;  // every range is the schema's, which the reader checks
 }
 
 Td3::Td3(const sdk::Context& ctx)
@@ -88,15 +67,7 @@ Td3::Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const
   actor_opt_ = nn::Adam(actor_.params().size(), nn::AdamOptions{config.actor_lr});
 }
 
-sdk::AlgorithmInfo Td3::info() const {
-  sdk::AlgorithmInfo i;
-  i.batch_size = config_.batch_size;
-  i.seq_len = 1;
-  i.wants_demos = config_.mcac || config_.use_demos;
-  i.pretrain_updates = config_.pretrain_updates;
-  i.mc_returns = config_.mcac;
-  return i;
-}
+sdk::AlgorithmInfo Td3::info() const { return actor_critic_info(config_, 1); }
 
 void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
   const int cols = static_cast<int>(n);
@@ -110,11 +81,7 @@ void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
 }
 
 void Td3::check_batch(const siglab_batch& b) const {
-  if (b.n == 0 || b.seq_len != 1 || static_cast<int>(b.obs_dim) != obs_dim_ ||
-      static_cast<int>(b.act_dim) != act_dim_ || !b.obs || !b.act || !b.reward || !b.next_obs || !b.mask)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: batch with missing arrays or the wrong dims");
-  if (config_.mcac && !b.mc_return)
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " update: mcac needs mc_return in the batch");
+  check_actor_critic_batch(b, obs_dim_, act_dim_, 1, config_.mcac, name_of());
 }
 
 void Td3::compute_target(const siglab_batch& b) {
@@ -187,28 +154,21 @@ constexpr uint32_t kMagic = 0x31334454;  // "TD31"
 }
 
 std::vector<uint8_t> Td3::save_state() const {
-  nn::ByteWriter w;
-  w.put(kMagic);
-  w.put<int32_t>(obs_dim_);
-  w.put<int32_t>(act_dim_);
-  nn::save_params(w, actor_);
-  nn::save_params(w, target_actor_);
-  critics_.save_networks(w);
-  nn::save_adam(w, actor_opt_);
-  critics_.save_optimisers(w);
-  w.put(updates_);
-  w.put(last_actor_loss_);
-  nn::save_rng(w, rng_);
-  return w.take();
+  return save_framed_state(kMagic, obs_dim_, act_dim_, [&](nn::ByteWriter& w) {
+    nn::save_params(w, actor_);
+    nn::save_params(w, target_actor_);
+    critics_.save_networks(w);
+    nn::save_adam(w, actor_opt_);
+    critics_.save_optimisers(w);
+    w.put(updates_);
+    w.put(last_actor_loss_);
+    nn::save_rng(w, rng_);
+  });
 }
 
 void Td3::load_state(std::span<const uint8_t> bytes) {
-  try {
-    nn::ByteReader r(bytes);
-    if (r.get<uint32_t>() != kMagic) throw std::runtime_error("not a TD3 state");
-    if (r.get<int32_t>() != obs_dim_ || r.get<int32_t>() != act_dim_)
-      throw std::runtime_error("state of a task with other dimensions");
-    Td3 next = *this;  // a failed load leaves this instance as it was
+  load_framed_state(*this, bytes, kMagic, "TD3", obs_dim_, act_dim_, name_of(), [&](nn::ByteReader& r) {
+    Td3 next = *this;
     nn::load_params(r, next.actor_);
     nn::load_params(r, next.target_actor_);
     next.critics_.load_networks(r);
@@ -217,11 +177,8 @@ void Td3::load_state(std::span<const uint8_t> bytes) {
     next.updates_ = r.get<int64_t>();
     next.last_actor_loss_ = r.get<double>();
     nn::load_rng(r, next.rng_);
-    if (!r.done()) throw std::runtime_error("trailing bytes");
-    *this = std::move(next);
-  } catch (const std::runtime_error& e) {
-    throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string(name_of()) + " load_state: " + e.what());
-  }
+    return next;
+  });
 }
 
 }  // namespace siglab::algorithms

@@ -1,4 +1,4 @@
-// Twin Delayed DDPG (Fujimoto et al. 2018), as algorithms.md specifies: twin critics with target
+// Twin Delayed DDPG (Fujimoto et al. 2018), as docs/architecture.md describes: twin critics with target
 // copies, a deterministic tanh actor with a target copy, target policy smoothing, delayed actor and
 // target updates, and MCAC as an option of the shared critic target (rl/targets.hpp).
 //
@@ -25,26 +25,28 @@
 namespace siglab::algorithms {
 
 struct Td3Config {
-  std::vector<int> hidden{256, 256};
-  float actor_lr = 3e-4f;
-  float critic_lr = 3e-4f;
-  float gamma = 0.99f;
-  float tau = 0.005f;
-  float policy_noise = 0.2f;       // std of the target smoothing noise
-  float noise_clip = 0.5f;         // its clip
-  float exploration_noise = 0.1f;  // std of the acting noise
-  uint32_t policy_delay = 2;       // critic updates per actor (and target) update
-  uint32_t batch_size = 256;
-  float critic_grad_clip = 0.0f;   // 0: off
-  float actor_grad_clip = 0.0f;    // 0: off
-  bool mcac = false;
-  bool use_demos = false;
-  uint32_t pretrain_updates = 0;
-  nn::Init init = nn::Init::pytorch_default;
+  std::vector<int> hidden;
+  float actor_lr{};
+  float critic_lr{};
+  float gamma{};
+  float tau{};
+  float policy_noise{};       // std of the target smoothing noise
+  float noise_clip{};         // its clip
+  float exploration_noise{};  // std of the acting noise
+  uint32_t policy_delay{};       // critic updates per actor (and target) update
+  uint32_t batch_size{};
+  float critic_grad_clip{};   // 0: off
+  float actor_grad_clip{};    // 0: off
+  bool mcac{};
+  bool use_demos{};
+  uint32_t pretrain_updates{};
+  nn::Init init{};
 
+  // Values: the schema (Td3::config_schema), the one place a default is written.
   static Td3Config from_json(const nlohmann::json& j);
-  // The TD3 keys of a config whose schema extends TD3's (OEFD); defaults from `base`.
-  static Td3Config read(const sdk::ConfigReader& r, Td3Config base);
+  static Td3Config defaults() { return from_json(nlohmann::json::object()); }
+  // The TD3 keys of a config whose schema extends TD3's (OEFD), with that schema's defaults.
+  static Td3Config read(const sdk::ConfigReader& r);
 };
 
 // Not final: OEFD is TD3 with a behaviour-cloning term on the actor (the virtual step below).

@@ -1,5 +1,5 @@
 // Door: turn a latched lever handle down and pull the door open with the 7-DOF Panda arm
-// (robosuite's Door with use_latch as MCAC used it, spec/tasks.md; rebuilt on ODE, deviations in
+// (robosuite's Door with use_latch as MCAC used it, docs/tasks.md; rebuilt on ODE, deviations in
 // docs/tasks.md).
 //
 // Door frame D: origin on the hinge line at the lever pivot's height, x along the door's width

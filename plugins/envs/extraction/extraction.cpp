@@ -1,6 +1,6 @@
 #include "extraction.hpp"
 
-#include <odekit/config.hpp>
+#include <siglab/sdk/config.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,11 @@
 namespace siglab::envs {
 namespace {
 
-// Palm target limits relative to its start (spec: x, y in [-0.4, 0.4], z in [-0.05, 0.15]).
+const std::string kSchema = sdk::extend_schema(odekit::kTabletopConfigSchema, R"json({"properties": {
+  "finger_force": {"type": "number", "default": 20.0, "minimum": 1, "maximum": 200,
+                   "description": "force limit of each finger's slider motor [N]"}}})json");
+
+// Palm target limits relative to its start (docs/tasks.md: x, y in [-0.4, 0.4], z in [-0.05, 0.15]).
 constexpr odekit::Vec3 kLow{-0.4, -0.4, -0.05}, kHigh{0.4, 0.4, 0.15};
 // Expert commands [m]: raw, before the N(0, 0.004^2) noise and the division by the action scale.
 constexpr double kNoise = 0.004, kFingerOpen = -0.02, kFingerClose = 0.06, kLiftSpeed = 0.05;
@@ -19,21 +23,23 @@ constexpr double kAlignTol = 0.02, kApproachTol = 0.04, kGripWidth = Extraction:
 constexpr double kApproachRef = 0.03;
 constexpr uint32_t kStateMagic = 0x45585431;  // "EXT1"
 
-constexpr odekit::TabletopTask kTask{.name = Extraction::name, .magic = kStateMagic, .act_dim = 4, .move_axes = 3,
+const odekit::TabletopTask kTask{.name = Extraction::name, .magic = kStateMagic, .act_dim = 4, .move_axes = 3,
                                      .move_scale = Extraction::kMoveScale, .palm_start = Extraction::kPalmStart,
-                                     .low = kLow, .high = kHigh, .default_horizon = 50};
+                                     .low = kLow, .high = kHigh, .config_schema = kSchema.c_str()};
 
 }  // namespace
 
+const char* const Extraction::config_schema = kSchema.c_str();
+
 Extraction::Extraction(const sdk::Context& ctx)
     : TabletopEnv(ctx, kTask),
-      finger_force_(odekit::config_number(ctx.config(), "finger_force", 20.0, 1.0, 200.0)) {}
+      finger_force_(sdk::ConfigReader(ctx.config(), name, config_schema).get<double>("finger_force")) {}
 
 void Extraction::task_spec(sdk::EnvSpec& s) const {
   s.reward_levels = {-1.0f, 0.0f};
   s.level_terminal = {0, 1};
   s.level_success = {0, 1};
-  s.demo_episodes = 50;  // MCAC's count for this task (algorithms.md)
+  s.demo_episodes = 50;  // the MCAC paper's count for this task (Wilcox et al. 2022)
 }
 
 void Extraction::build_scene(double red_x, double row_y) {

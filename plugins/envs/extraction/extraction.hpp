@@ -1,5 +1,5 @@
 // Extraction: lift the red (middle) block out of a row of three tall blocks with a parallel
-// gripper (MCAC's ObjExtraction, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
+// gripper (MCAC's ObjExtraction, docs/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
 #include <odekit/tabletop_env.hpp>
@@ -14,20 +14,7 @@ class Extraction final : public odekit::TabletopEnv {
   static constexpr const char* version = "1.0.0";
   static constexpr const char* description =
       "Lift the red block out of three (MCAC Extraction) on ODE: obs 27, act 4, horizon 50, rewards {-1,0}";
-  static constexpr const char* config_schema = R"({
-    "type": "object", "additionalProperties": false,
-    "properties": {
-      "horizon": {"type": "integer", "default": 50, "minimum": 1, "maximum": 100000,
-                  "description": "steps until the episode is truncated"},
-      "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
-                   "description": "physics steps per env step"},
-      "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
-                     "description": "physics step [s]; control_dt = substeps * physics_dt"},
-      "quickstep_iterations": {"type": "integer", "default": 0, "minimum": 0, "maximum": 1000,
-                               "description": "0: dWorldStep (direct solver, default); n > 0: dWorldQuickStep with n iterations"},
-      "finger_force": {"type": "number", "default": 20.0, "minimum": 1, "maximum": 200,
-                       "description": "force limit of each finger's slider motor [N]"}
-    }})";
+  static const char* const config_schema;  // odekit::kTabletopConfigSchema and finger_force
 
   // Geometry [m] (world frame: table top at z = 0, approach along -y).
   static constexpr std::array<double, 3> kBlockSize{0.03, 0.06, 0.24};  // along row, across, tall

@@ -1,5 +1,5 @@
 // Lift: pick a small cube up off the table with the 7-DOF Panda arm (robosuite's Lift as MCAC
-// used it, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
+// used it, docs/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
 #include <odekit/arm_env.hpp>

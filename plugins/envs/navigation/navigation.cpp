@@ -1,7 +1,7 @@
 #include "navigation.hpp"
 
 #include <odekit/bodies.hpp>
-#include <odekit/config.hpp>
+#include <siglab/sdk/config.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -35,8 +35,8 @@ bool segment_meets_open_box(const double p0[2], const double p1[2], const double
 }  // namespace
 
 Navigation::Navigation(const sdk::Context& ctx)
-    : horizon_(static_cast<uint32_t>(odekit::config_int(ctx.config(), "horizon", 100, 1, 100000))),
-      noise_std_(odekit::config_number(ctx.config(), "noise_std", 0.125, 0.0, 10.0)) {
+    : horizon_(sdk::ConfigReader(ctx.config(), name, config_schema).get<uint32_t>("horizon")),
+      noise_std_(sdk::ConfigReader(ctx.config(), name, config_schema).get<double>("noise_std")) {
   // Walls [80,100] x [-5,40] and [80,100] x [45,155]; the slit is y in (40, 45). The boxes are
   // 2 units thick in z around the plane z = 0 the point moves in.
   const double x = 0.5 * (kWallX0 + kWallX1), w = kWallX1 - kWallX0;
@@ -56,7 +56,7 @@ sdk::EnvSpec Navigation::spec() const {
   s.level_terminal = {1, 0, 1};
   s.level_success = {0, 0, 1};
   s.has_demonstrator = true;
-  s.demo_episodes = 20;  // MCAC's count for this task (algorithms.md)
+  s.demo_episodes = 20;  // the MCAC paper's count for this task (Wilcox et al. 2022)
   s.control_dt = 0.0;  // not a physical time step
   s.bound_obs(0, 2, 0.0f, 1.0f);  // the box, as (x/180, y/150): the state is clamped into it
   return s;

@@ -1,5 +1,5 @@
 // Navigation: a point mass crosses a wall through a 5-unit slit to reach a goal (MCAC's
-// SlitPointBot, spec/tasks.md). The walls are ODE box geoms; the point's motion is the task's own
+// SlitPointBot, docs/tasks.md). The walls are ODE box geoms; the point's motion is the task's own
 // kinematic update, so no physics step runs. State (x, y) in the box [0,180] x [0,150].
 // Unlike MCAC, the walls reach past the box's edges and each step's whole segment is tested
 // against them, so neither the box edge nor a wall corner is a way through (docs/tasks.md).

@@ -5,7 +5,7 @@
 namespace odekit {
 
 ArmEnv::ArmEnv(const siglab::sdk::Context& ctx, const char* task, uint32_t obs_dim)
-    : host_(ctx.host()), task_(task), obs_dim_(obs_dim), config_(read_arm_task_config(ctx.config())) {}
+    : host_(ctx.host()), task_(task), obs_dim_(obs_dim), config_(read_arm_task_config(ctx.config(), task)) {}
 
 ArmEnv::~ArmEnv() {
   arm_.reset();
@@ -23,7 +23,7 @@ siglab::sdk::EnvSpec ArmEnv::spec() const {
   s.level_terminal = {0, 1};
   s.level_success = {0, 1};
   s.has_demonstrator = true;
-  s.demo_episodes = 100;  // MCAC's count for this task (algorithms.md)
+  s.demo_episodes = 100;  // the MCAC paper's count for this task (Wilcox et al. 2022)
   s.control_dt = config_.substeps * config_.dt;
   // Proprio (the last 32): cos(q), sin(q), q' (held within the speed limits by odekit/stops, up
   // to float rounding: 1e-3 of margin), the eef position (unbounded), its quaternion, the finger

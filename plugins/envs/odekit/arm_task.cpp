@@ -1,18 +1,20 @@
 #include "odekit/arm_task.hpp"
 
-#include "odekit/config.hpp"
 #include "odekit/world.hpp"
+
+#include <siglab/sdk/config.hpp>
 
 #include <algorithm>
 
 namespace odekit {
 
-ArmTaskConfig read_arm_task_config(const nlohmann::json& config) {
+ArmTaskConfig read_arm_task_config(const nlohmann::json& config, const char* task) {
+  const siglab::sdk::ConfigReader r(config, task, kArmTaskConfigSchema);
   ArmTaskConfig c;
-  c.horizon = static_cast<uint32_t>(config_int(config, "horizon", 50, 1, 100000));
-  c.substeps = static_cast<int>(config_int(config, "substeps", 10, 1, 1000));
-  c.dt = config_number(config, "physics_dt", 0.005, 0.0005, 0.01);
-  c.finger_force = config_number(config, "finger_force", 20.0, 1.0, 200.0);
+  r.read("horizon", c.horizon);
+  r.read("substeps", c.substeps);
+  r.read("physics_dt", c.dt);
+  r.read("finger_force", c.finger_force);
   return c;
 }
 

@@ -29,7 +29,8 @@ struct ArmTaskConfig {
   double dt;            // physics step [s]
   double finger_force;  // finger motor limit [N]
 };
-ArmTaskConfig read_arm_task_config(const nlohmann::json& config);
+// Values and ranges from kArmTaskConfigSchema; errors name `task`.
+ArmTaskConfig read_arm_task_config(const nlohmann::json& config, const char* task);
 inline constexpr const char* kArmTaskConfigSchema = R"json({
     "type": "object", "additionalProperties": false,
     "properties": {

@@ -1,19 +1,19 @@
 #include "odekit/tabletop_env.hpp"
 
-#include "odekit/config.hpp"
+#include <siglab/sdk/config.hpp>
 
 #include <algorithm>
 
 namespace odekit {
 
 TabletopEnv::TabletopEnv(const siglab::sdk::Context& ctx, const TabletopTask& task)
-    : host_(ctx.host()),
-      task_(task),
-      name_(task.name),
-      horizon_(static_cast<uint32_t>(config_int(ctx.config(), "horizon", task.default_horizon, 1, 100000))),
-      substeps_(static_cast<int>(config_int(ctx.config(), "substeps", 20, 1, 1000))),
-      dt_(config_number(ctx.config(), "physics_dt", 0.005, 0.0005, 0.01)) {
-  const int iterations = static_cast<int>(config_int(ctx.config(), "quickstep_iterations", 0, 0, 1000));
+    : host_(ctx.host()), task_(task), name_(task.name) {
+  // Values, ranges and the known keys: the task's schema (unknown keys are refused).
+  const siglab::sdk::ConfigReader r(ctx.config(), task.name, task.config_schema);
+  horizon_ = r.get<uint32_t>("horizon");
+  substeps_ = r.get<int>("substeps");
+  dt_ = r.get<double>("physics_dt");
+  const int iterations = r.get<int>("quickstep_iterations");
   if (iterations > 0) {
     world_params_.solver = Solver::kQuickStep;
     world_params_.quickstep_iterations = iterations;

@@ -18,6 +18,21 @@
 
 namespace odekit {
 
+// The keys every table-top task takes; a task's own schema is this one extended (extend_schema:
+// Push's horizon default, Extraction's finger_force).
+inline constexpr const char* kTabletopConfigSchema = R"json({
+    "type": "object", "additionalProperties": false,
+    "properties": {
+      "horizon": {"type": "integer", "default": 50, "minimum": 1, "maximum": 100000,
+                  "description": "steps until the episode is truncated"},
+      "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
+                   "description": "physics steps per env step"},
+      "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
+                     "description": "physics step [s]; control_dt = substeps * physics_dt"},
+      "quickstep_iterations": {"type": "integer", "default": 0, "minimum": 0, "maximum": 1000,
+                               "description": "0: dWorldStep (direct solver, default); n > 0: dWorldQuickStep with n iterations"}
+    }})json";
+
 // What differs between the tasks in the shared part.
 struct TabletopTask {
   const char* name = "";          // in error messages
@@ -27,7 +42,7 @@ struct TabletopTask {
   double move_scale = 0.05;       // palm target step per unit of action [m]
   Vec3 palm_start{0, 0, 0};       // [m], world frame
   Vec3 low{0, 0, 0}, high{0, 0, 0};  // palm target limits relative to palm_start [m]
-  uint32_t default_horizon = 50;
+  const char* config_schema = kTabletopConfigSchema;  // the task's whole schema (its defaults)
 };
 
 class TabletopEnv : public siglab::sdk::Env {

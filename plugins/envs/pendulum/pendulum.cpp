@@ -1,5 +1,6 @@
 // Pendulum: Gymnasium's Pendulum-v1 dynamics, the classic task with a known answer that every
-// algorithm is checked on before the sparse tasks (spec/algorithms.md, "How we know they are right").
+// algorithm is checked on before the sparse tasks (docs/results.md).
+#include <siglab/sdk/config.hpp>
 #include <siglab/sdk/plugin.hpp>
 #include <siglab/sdk/random.hpp>
 
@@ -23,7 +24,8 @@ class Pendulum final : public siglab::sdk::Env {
     }})";
 
   explicit Pendulum(const siglab::sdk::Context& ctx)
-      : g_(ctx.config().at("g").get<double>()), horizon_(ctx.config().at("horizon").get<uint32_t>()) {}
+      : g_(siglab::sdk::ConfigReader(ctx.config(), name, config_schema).get<double>("g")),
+        horizon_(siglab::sdk::ConfigReader(ctx.config(), name, config_schema).get<uint32_t>("horizon")) {}
 
   siglab::sdk::EnvSpec spec() const override {
     siglab::sdk::EnvSpec s;

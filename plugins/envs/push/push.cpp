@@ -1,11 +1,15 @@
 #include "push.hpp"
 
+#include <siglab/sdk/config.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace siglab::envs {
 namespace {
+
+const std::string kSchema =
+    sdk::extend_schema(odekit::kTabletopConfigSchema, R"json({"properties": {"horizon": {"default": 150}}})json");
 
 constexpr double kLimit = 0.4;  // palm target within +-0.4 of its start in x and y
 constexpr double kNoise = 0.004, kAlignTol = 1e-3, kPushUntil = 0.1, kRetractTipY = 0.04;
@@ -17,12 +21,14 @@ constexpr double kSettleTime = 1.5, kSettleDt = 0.005, kSettleCorrectingVel = 0.
 
 constexpr uint32_t kStateMagic = 0x50534832;  // "PSH2": the expert's block after the gripper
 
-constexpr odekit::TabletopTask kTask{.name = Push::name, .magic = kStateMagic, .act_dim = 2, .move_axes = 2,
+const odekit::TabletopTask kTask{.name = Push::name, .magic = kStateMagic, .act_dim = 2, .move_axes = 2,
                                      .move_scale = Push::kMoveScale, .palm_start = Push::kPalmStart,
                                      .low = {-kLimit, -kLimit, 0.0}, .high = {kLimit, kLimit, 0.0},
-                                     .default_horizon = 150};
+                                     .config_schema = kSchema.c_str()};
 
 }  // namespace
+
+const char* const Push::config_schema = kSchema.c_str();
 
 Push::Push(const sdk::Context& ctx) : TabletopEnv(ctx, kTask) {}
 
@@ -30,7 +36,7 @@ void Push::task_spec(sdk::EnvSpec& s) const {
   s.reward_levels = {-3.0f, -2.0f, -1.0f, 0.0f};
   s.level_terminal = {0, 0, 0, 1};
   s.level_success = {0, 0, 0, 1};
-  s.demo_episodes = 500;  // MCAC's count for this task (algorithms.md)
+  s.demo_episodes = 500;  // the MCAC paper's count for this task (Wilcox et al. 2022)
 }
 
 void Push::build_scene(const odekit::WorldParams& params, double inflate) {

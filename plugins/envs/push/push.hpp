@@ -1,5 +1,5 @@
 // Push: push three blocks off the line, one after the other, with a planar pusher (MCAC's Push
-// with the "denser" -3..0 reward, spec/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
+// with the "denser" -3..0 reward, docs/tasks.md; rebuilt on ODE, deviations in docs/tasks.md).
 #pragma once
 
 #include <odekit/tabletop_env.hpp>
@@ -15,18 +15,7 @@ class Push final : public odekit::TabletopEnv {
   static constexpr const char* version = "1.0.0";
   static constexpr const char* description =
       "Push three blocks off the line in order (MCAC Push) on ODE: obs 27, act 2, horizon 150, rewards {-3,-2,-1,0}";
-  static constexpr const char* config_schema = R"({
-    "type": "object", "additionalProperties": false,
-    "properties": {
-      "horizon": {"type": "integer", "default": 150, "minimum": 1, "maximum": 100000,
-                  "description": "steps until the episode is truncated"},
-      "substeps": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000,
-                   "description": "physics steps per env step"},
-      "physics_dt": {"type": "number", "default": 0.005, "minimum": 0.0005, "maximum": 0.01,
-                     "description": "physics step [s]; control_dt = substeps * physics_dt"},
-      "quickstep_iterations": {"type": "integer", "default": 0, "minimum": 0, "maximum": 1000,
-                               "description": "0: dWorldStep (direct solver, default); n > 0: dWorldQuickStep with n iterations"}
-    }})";
+  static const char* const config_schema;  // odekit::kTabletopConfigSchema, horizon 150
 
   // Geometry [m] (world frame: table top at z = 0, pushing along -y).
   static constexpr std::array<double, 3> kBlockSize{0.08, 0.08, 0.12};

@@ -1,4 +1,4 @@
-# SIG, the Sample-Imagined Generator (spec/sig.md). The classes live in a static library so tests
+# SIG, the Sample-Imagined Generator (plugins/generators/sig/README.md). The classes live in a static library so tests
 # and the benchmark link them directly; the plugin module adds only the entry point.
 add_library(siglab_sig_core STATIC
   sig_config.cpp

@@ -2,7 +2,7 @@
 //   train(real)   one SSG update on a batch of real transitions; SII observes L_ssg
 //   advise()      H_sig, R_sig, switch readiness, L_ssg, mu_t, sigma_t
 //   imagine(...)  B imagined trajectories every B timesteps, H_sig steps each at most
-// and it reports every scalar spec/sig.md lists (keys under sig/, period means by the host) and
+// and it reports every scalar plugins/generators/sig/README.md lists (keys under sig/, period means by the host) and
 // the event l0.
 #pragma once
 

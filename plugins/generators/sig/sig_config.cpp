@@ -36,31 +36,31 @@ const char* const kSigConfigSchema = R"json({
 SigConfig SigConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "sig", kSigConfigSchema);
   SigConfig c;
-  c.hidden = r.widths("hidden", c.hidden);
-  c.sim_lr = r.get("sim_lr", c.sim_lr);
-  c.avm_lr = r.get("avm_lr", c.avm_lr);
-  c.rim_lr = r.get("rim_lr", c.rim_lr);
-  c.batch_size = r.get("batch_size", c.batch_size);
-  c.use_avm = r.get("avm", c.use_avm);
-  c.std_floor = r.get("std_floor", c.std_floor);
-  c.standardize_delta = r.get("standardize_delta", c.standardize_delta);
-  c.rim = r.choice("rim", c.rim, {{"levels", RimKind::levels}, {"l1", RimKind::l1}});
-  c.rim_weights = r.choice("rim_weights", c.rim_weights,
+  c.hidden = r.widths("hidden");
+  r.read("sim_lr", c.sim_lr);
+  r.read("avm_lr", c.avm_lr);
+  r.read("rim_lr", c.rim_lr);
+  r.read("batch_size", c.batch_size);
+  r.read("avm", c.use_avm);
+  r.read("std_floor", c.std_floor);
+  r.read("standardize_delta", c.standardize_delta);
+  c.rim = r.choice<RimKind>("rim", {{"levels", RimKind::levels}, {"l1", RimKind::l1}});
+  c.rim_weights = r.choice<RimWeights>("rim_weights",
                            {{"balanced", RimWeights::balanced}, {"sqrt", RimWeights::sqrt}, {"none", RimWeights::none}});
-  c.rim_confidence = r.get("rim_confidence", c.rim_confidence);
-  c.eps0 = r.get("eps0", c.eps0);
-  c.holdout = r.get("holdout", c.holdout);
-  c.obs_bounds = r.choice("obs_bounds", c.obs_bounds,
+  r.read("rim_confidence", c.rim_confidence);
+  r.read("eps0", c.eps0);
+  r.read("holdout", c.holdout);
+  c.obs_bounds = r.choice<BoundsPolicy>("obs_bounds",
                           {{"clip", BoundsPolicy::clip}, {"cut", BoundsPolicy::cut}, {"off", BoundsPolicy::off}});
-  c.uncertain = r.choice("uncertain", c.uncertain,
+  c.uncertain = r.choice<UncertainPolicy>("uncertain",
                          {{"discard", UncertainPolicy::discard}, {"truncate", UncertainPolicy::truncate}});
-  c.r_max = r.get("r_max", c.r_max);
-  c.eps = r.get("eps", c.eps);
-  c.tau = r.get("tau", c.tau);
-  c.k_consecutive = r.get("k_consecutive", c.k_consecutive);
-  c.loss_window = r.get("loss_window", c.loss_window);
-  c.horizon = r.get("horizon", c.horizon);
-  c.imagine_batch = r.get("imagine_batch", c.imagine_batch);
+  r.read("r_max", c.r_max);
+  r.read("eps", c.eps);
+  r.read("tau", c.tau);
+  r.read("k_consecutive", c.k_consecutive);
+  r.read("loss_window", c.loss_window);
+  r.read("horizon", c.horizon);
+  r.read("imagine_batch", c.imagine_batch);
   r.require(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0, "learning rates must be >= 0");
   r.require(c.batch_size >= 1, "batch_size must be >= 1");
   r.require(c.std_floor >= 0, "std_floor must be >= 0");

@@ -1,5 +1,5 @@
-// SIG's configuration: every hyperparameter of spec/sig.md is a key, and the defaults are the
-// paper's values (table 1 varies r_max, eps and tau by task: experiments/paper/*.json set them).
+// SIG's configuration: every hyperparameter of the paper's SIG is a key, and the schema's defaults
+// (kSigConfigSchema, sig_config.cpp) are the paper's values (table 1 varies r_max, eps and tau by task: experiments/paper/*.json set them).
 #pragma once
 
 #include "reward_model.hpp"
@@ -27,39 +27,41 @@ enum class BoundsPolicy {
 struct SigConfig {
   // SSG: SIM f(s,a), AVM g(s,s'), RIM h(s'). "3 fully connected layers with 256 hidden units"
   // (paper, appendix A) read as three Linear layers, in -> 256 -> 256 -> out, like the SAC nets.
-  std::vector<int> hidden{256, 256};
-  float sim_lr = 3e-4f, avm_lr = 3e-4f, rim_lr = 3e-4f;
-  uint32_t batch_size = 256;  // real transitions per SSG update, one update per timestep
-  bool use_avm = true;        // false: the "w/o AVM" ablation, L_SA = L_S
-  float std_floor = 1e-3f;    // smallest std the input standardiser divides by
-  bool standardize_delta = true;  // SIM's output in units of the running std of s' - s (ssg.hpp)
+  std::vector<int> hidden;
+  float sim_lr{}, avm_lr{}, rim_lr{};
+  uint32_t batch_size{};  // real transitions per SSG update, one update per timestep
+  bool use_avm{};        // false: the "w/o AVM" ablation, L_SA = L_S
+  float std_floor{};    // smallest std the input standardiser divides by
+  bool standardize_delta{};  // SIM's output in units of the running std of s' - s (ssg.hpp)
 
   // RIM and the reward filter (eq. 8) over the task's reward levels.
-  RimKind rim = RimKind::levels;  // reward_model.hpp; l1 is the paper's
-  RimWeights rim_weights = RimWeights::balanced;  // levels: class weights in the cross-entropy
-  float rim_confidence = 0.9f;    // levels: probability the top level needs to label a step
-  float eps0 = 0.01f;             // l1: half-width of eq. 8
-  UncertainPolicy uncertain = UncertainPolicy::discard;
-  float holdout = 0.1f;           // share of real transitions SSG never trains on (RIM's recall/precision)
-  BoundsPolicy obs_bounds = BoundsPolicy::clip;
+  RimKind rim{};  // reward_model.hpp; l1 is the paper's
+  RimWeights rim_weights{};  // levels: class weights in the cross-entropy
+  float rim_confidence{};    // levels: probability the top level needs to label a step
+  float eps0{};             // l1: half-width of eq. 8
+  UncertainPolicy uncertain{};
+  float holdout{};           // share of real transitions SSG never trains on (RIM's recall/precision)
+  BoundsPolicy obs_bounds{};
 
   // SII (eqs. 11-14).
-  float r_max = 0.125f;     // table 1; Navigation's value as the default
-  double eps = 0.5;         // mu_t threshold
-  double tau = 0.2;         // sigma_t threshold
-  int64_t k_consecutive = 1000;  // K
-  int64_t loss_window = 0;  // 0: mu/sigma over all timesteps (eq. 13); else the last N
-  int64_t horizon = 0;      // h_env; 0: the task's horizon
+  float r_max{};     // table 1; Navigation's value as the default
+  double eps{};         // mu_t threshold
+  double tau{};         // sigma_t threshold
+  int64_t k_consecutive{};  // K
+  int64_t loss_window{};  // 0: mu/sigma over all timesteps (eq. 13); else the last N
+  int64_t horizon{};      // h_env; 0: the task's horizon
 
   // Imagination: B trajectories every B timesteps (the same count on average as one per step).
-  uint32_t imagine_batch = 1;
+  uint32_t imagine_batch{};
 
-  // Reads a config validated against config_schema (missing keys take the defaults above).
-  // Throws sdk::Error(SIGLAB_E_BAD_CONFIG) on unknown keys or values out of range.
+  // Reads a config against kSigConfigSchema; a missing key takes the schema's default (the one
+  // place a default is written). Throws sdk::Error(SIGLAB_E_BAD_CONFIG) on unknown keys or values
+  // out of range.
   static SigConfig from_json(const nlohmann::json& j);
+  static SigConfig defaults() { return from_json(nlohmann::json::object()); }
 };
 
-// The JSON schema the plugin publishes (defaults = the values above).
+// The JSON schema the plugin publishes, with every default.
 extern const char* const kSigConfigSchema;
 
 }  // namespace siglab::sig

@@ -14,12 +14,14 @@
 
 namespace siglab::sig {
 
+// Every field set by the caller: the plugin takes them from SigConfig, whose values come from the
+// schema (sig_config.cpp), the one place SIG's defaults are written.
 struct SiiOptions {
-  uint32_t h_env = 100;
-  float r_max = 0.125f;
-  double eps = 0.5, tau = 0.2;
-  int64_t k_consecutive = 1000;
-  int64_t loss_window = 0;
+  uint32_t h_env{};
+  float r_max{};
+  double eps{}, tau{};
+  int64_t k_consecutive{};
+  int64_t loss_window{};
 };
 
 class Sii {

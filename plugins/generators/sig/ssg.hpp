@@ -1,4 +1,4 @@
-// SSG, the self-validating sample generator (paper 4.1, spec/sig.md): three networks
+// SSG, the self-validating sample generator (paper, section 4.1; plugins/generators/sig/README.md): three networks
 //   SIM f(s, a)  -> s'_hat = s + unstd_d(net_f(std(s), std(a)))   (residual form)
 //   AVM g(s, s') -> a_hat  = tanh(net_g(std(s), std(s')))  (squashed to the action bounds)
 //   RIM h(s')    -> r_hat  = net_h(std(s'))                (trained on (s_{t+1}, r_t)); either the

@@ -7,22 +7,19 @@ siglab_add_test(siglab_nn_test
 
 siglab_add_test(siglab_targets_test SOURCES targets_test.cpp LINK siglab_nn siglab_rl LABELS unit)
 
-if(TARGET siglab_sac_core AND TARGET siglab_td3_core)
-  siglab_add_test(siglab_algorithms_nn_test
-    SOURCES sac_test.cpp td3_test.cpp
-    LINK siglab_sac_core siglab_td3_core
-    LABELS unit)
-endif()
+siglab_add_test(siglab_algorithms_nn_test
+  SOURCES sac_test.cpp td3_test.cpp
+  LINK siglab_sac_core siglab_td3_core
+  LABELS unit)
 
 # GQE, OEFD, CQL and MCAC across all five (the cores built on SAC and TD3).
-if(TARGET siglab_gqe_core AND TARGET siglab_oefd_core AND TARGET siglab_cql_core)
-  siglab_add_test(siglab_algorithms_ext_test
-    SOURCES gqe_test.cpp oefd_test.cpp cql_test.cpp mcac_all_test.cpp
-    LINK siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_rl
-    LABELS unit)
-endif()
+siglab_add_test(siglab_algorithms_ext_test
+  SOURCES gqe_test.cpp oefd_test.cpp cql_test.cpp mcac_all_test.cpp
+  LINK siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_rl
+  LABELS unit)
 
-# Its own executable: it interposes malloc to count allocations.
-if(TARGET siglab_sac_core AND TARGET siglab_td3_core AND NOT SIGLAB_SANITIZE)
+# Its own executable: it interposes malloc to count allocations, which the sanitizers' allocator
+# does not allow (SIGLAB_SANITIZE builds go without it, as they say).
+if(NOT SIGLAB_SANITIZE)
   siglab_add_test(siglab_nn_alloc_test SOURCES alloc_test.cpp LINK siglab_sac_core siglab_td3_core LABELS unit)
 endif()

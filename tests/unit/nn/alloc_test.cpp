@@ -45,7 +45,7 @@ TEST_CASE("the interposed malloc counts allocations", "[nn][alloc]") {
 }
 
 TEST_CASE("SAC update and act allocate nothing once warm (batch 256, hidden 256-256)", "[nn][alloc]") {
-  algorithms::SacConfig c;
+  algorithms::SacConfig c = algorithms::SacConfig::defaults();
   c.auto_alpha = true;
   algorithms::Sac sac(c, 27, 4, 1);
   test::FakeBatch b(256, 27, 4, 2);
@@ -65,7 +65,7 @@ TEST_CASE("SAC update and act allocate nothing once warm (batch 256, hidden 256-
 }
 
 TEST_CASE("TD3 update and act allocate nothing once warm", "[nn][alloc]") {
-  algorithms::Td3 td3(algorithms::Td3Config{}, 3, 1, 1);
+  algorithms::Td3 td3(algorithms::Td3Config::defaults(), 3, 1, 1);
   test::FakeBatch b(256, 3, 1, 2);
   float act[1];
   for (int k = 0; k < 2; ++k) {

@@ -52,7 +52,7 @@ struct TinyPenalty {
 };
 
 CqlConfig small_config(float weight) {
-  CqlConfig c;
+  CqlConfig c = CqlConfig::defaults();
   c.sac.hidden = {16, 16};
   c.sac.batch_size = 8;
   c.samples = 3;
@@ -117,7 +117,7 @@ TEST_CASE("the CQL term lowers Q off the data relative to the data actions", "[c
 }
 
 TEST_CASE("CQL defaults: demos, 10,000 pretraining updates, batch 1024, 32/32, auto alpha from 1", "[cql][config]") {
-  Cql cql(CqlConfig{}, 3, 2, 1);
+  Cql cql(CqlConfig::defaults(), 3, 2, 1);
   CHECK(cql.info().wants_demos);
   CHECK(cql.info().pretrain_updates == 10000);
   CHECK(cql.info().batch_size == 1024);
@@ -126,12 +126,16 @@ TEST_CASE("CQL defaults: demos, 10,000 pretraining updates, batch 1024, 32/32, a
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())
     if (prop.contains("default")) defaults[key] = prop.at("default");
-  const CqlConfig from_schema = CqlConfig::from_json(defaults), built_in{};
-  CHECK(from_schema.sac.hidden == built_in.sac.hidden);
-  CHECK(from_schema.sac.batch_size == built_in.sac.batch_size);
-  CHECK(from_schema.sac.critic_grad_clip == built_in.sac.critic_grad_clip);
-  CHECK(from_schema.sac.pretrain_updates == built_in.sac.pretrain_updates);
-  CHECK(from_schema.samples == built_in.samples);
+  // The schema is the one source of these values (tests/unit/sdk/schema_defaults_test.cpp checks every key).
+  const CqlConfig c = CqlConfig::from_json(defaults);
+  CHECK(c.sac.hidden == std::vector<int>{32, 32});
+  CHECK(c.sac.batch_size == 1024);
+  CHECK(c.sac.critic_grad_clip == 1.0f);
+  CHECK(c.sac.pretrain_updates == 10000);
+  CHECK(c.sac.auto_alpha);
+  CHECK(c.sac.alpha == 1.0f);
+  CHECK(c.sac.use_demos);
+  CHECK(c.samples == 10);
   CHECK(CqlConfig::from_json({{"hidden", {256, 256}}, {"batch_size", 256}}).sac.hidden == std::vector<int>{256, 256});
   for (const char* bad : {R"({"auto_alpha": false})", R"({"cql_samples": 0})", R"({"cql_temperature": 0})", R"({"cql": 1})"}) {
     INFO(bad);

@@ -17,7 +17,7 @@ using algorithms::Sac;
 namespace {
 
 GqeConfig small_config(uint32_t n, bool mcac = false) {
-  GqeConfig c;
+  GqeConfig c = GqeConfig::defaults();
   c.sac.hidden = {32, 32};
   c.sac.batch_size = 16;
   c.sac.mcac = mcac;
@@ -80,16 +80,17 @@ TEST_CASE("GQE updates on windows are deterministic given the seed and resume bi
   CHECK(a.save_state() == resumed.save_state());
 }
 
-TEST_CASE("GQE config: schema defaults are the built-in ones; n and lambda are checked; SAC refuses them", "[gqe][config]") {
+TEST_CASE("GQE config: the schema's defaults; n and lambda are checked; SAC refuses them", "[gqe][config]") {
   const auto schema = nlohmann::json::parse(Gqe::config_schema);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())
     if (prop.contains("default")) defaults[key] = prop.at("default");
-  const GqeConfig from_schema = GqeConfig::from_json(defaults), built_in{};
-  CHECK(from_schema.n == built_in.n);
-  CHECK(from_schema.lambda == built_in.lambda);
-  CHECK(from_schema.sac.hidden == built_in.sac.hidden);
-  CHECK(from_schema.sac.alpha == built_in.sac.alpha);
+  // The schema is the one source of these values (tests/unit/sdk/schema_defaults_test.cpp checks every key).
+  const GqeConfig c = GqeConfig::from_json(defaults);
+  CHECK(c.n == 16);
+  CHECK(c.lambda == 0.9f);
+  CHECK(c.sac.hidden == std::vector<int>{256, 256});
+  CHECK(c.sac.alpha == 0.2f);
   CHECK(GqeConfig::from_json({{"n", 32}, {"lambda", 0.95}, {"mcac", true}}).n == 32);
   for (const char* bad : {R"({"n": 0})", R"({"lambda": 1.5})", R"({"n": "long"})", R"({"lamda": 0.9})"}) {
     INFO(bad);

@@ -64,13 +64,13 @@ Config with_mcac(Config c, bool on) {
 TEST_CASE("MCAC bounds real and demo targets by G_t and leaves imagined ones, in all five", "[mcac]") {
   test::FakeBatch b(64, 3, 2, 30);
   flag_rows(b);
-  SacConfig sac;
+  SacConfig sac = SacConfig::defaults();
   sac.hidden = {16, 16};
-  Td3Config td3;
+  Td3Config td3 = Td3Config::defaults();
   td3.hidden = {16, 16};
-  OefdConfig oefd;
+  OefdConfig oefd = OefdConfig::defaults();
   oefd.td3.hidden = {16, 16};
-  CqlConfig cql;
+  CqlConfig cql = CqlConfig::defaults();
   cql.sac.hidden = {16, 16};
   check_mcac<Sac>(with_mcac(sac, false), with_mcac(sac, true), b.view, 1);
   check_mcac<Td3>(with_mcac(td3, false), with_mcac(td3, true), b.view, 1);
@@ -78,7 +78,7 @@ TEST_CASE("MCAC bounds real and demo targets by G_t and leaves imagined ones, in
   check_mcac<Cql>(with_mcac(cql, false), with_mcac(cql, true), b.view, 1);
 
   // GQE on windows from a buffer holding demo, real and imagined episodes: the first step's G.
-  GqeConfig gqe;
+  GqeConfig gqe = GqeConfig::defaults();
   gqe.sac.hidden = {16, 16};
   gqe.n = 4;
   test::WindowBatch w(128, 4, 3, 2, 32);

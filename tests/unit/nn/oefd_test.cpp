@@ -15,7 +15,7 @@ using algorithms::OefdConfig;
 namespace {
 
 OefdConfig small_config() {
-  OefdConfig c;
+  OefdConfig c = OefdConfig::defaults();
   c.td3.hidden = {32, 32};
   c.td3.batch_size = 16;
   c.demo_batch_size = 12;
@@ -92,16 +92,16 @@ TEST_CASE("OEFD asks for demos and a demo batch; the BC weight decays per update
   CHECK(oefd.actor_penalty(nullptr) == 0.0);
 }
 
-TEST_CASE("OEFD config: schema defaults are the built-in ones; demos cannot be turned off", "[oefd][config]") {
+TEST_CASE("OEFD config: the schema's defaults; demos cannot be turned off", "[oefd][config]") {
   const auto schema = nlohmann::json::parse(Oefd::config_schema);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())
     if (prop.contains("default")) defaults[key] = prop.at("default");
-  const OefdConfig from_schema = OefdConfig::from_json(defaults), built_in{};
-  CHECK(from_schema.demo_batch_size == built_in.demo_batch_size);
-  CHECK(from_schema.bc_weight == built_in.bc_weight);
-  CHECK(from_schema.td3.use_demos == built_in.td3.use_demos);
-  CHECK(built_in.td3.use_demos);
+  // The schema is the one source of these values (tests/unit/sdk/schema_defaults_test.cpp checks every key).
+  const OefdConfig c = OefdConfig::from_json(defaults);
+  CHECK(c.demo_batch_size == 128);
+  CHECK(c.bc_weight == 1.0f);
+  CHECK(c.td3.use_demos);
   for (const char* bad : {R"({"use_demos": false})", R"({"demo_batch_size": 0})", R"({"bc_weight": -1})", R"({"bc": 1})"}) {
     INFO(bad);
     CHECK_THROWS_AS(OefdConfig::from_json(nlohmann::json::parse(bad)), sdk::Error);

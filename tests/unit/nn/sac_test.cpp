@@ -19,7 +19,7 @@ using algorithms::SacConfig;
 namespace {
 
 SacConfig small_config() {
-  SacConfig c;
+  SacConfig c = SacConfig::defaults();
   c.hidden = {32, 32};
   c.batch_size = 16;
   return c;
@@ -146,7 +146,7 @@ TEST_CASE("SAC is deterministic given the seed, and save/load resumes bit-exactl
   std::vector<uint8_t> broken = state;
   broken.pop_back();
   CHECK_THROWS_AS(resumed.load_state(broken), sdk::Error);
-  Sac wide(SacConfig{}, 3, 2, 1);
+  Sac wide(SacConfig::defaults(), 3, 2, 1);
   CHECK_THROWS_AS(wide.load_state(state), sdk::Error);
 }
 
@@ -191,14 +191,15 @@ TEST_CASE("SAC through the C ABI: config defaults, bad configs, info", "[sac][ab
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())
     if (prop.contains("default")) defaults[key] = prop.at("default");
-  const SacConfig from_schema = SacConfig::from_json(defaults), built_in{};
-  CHECK(from_schema.hidden == built_in.hidden);
-  CHECK(from_schema.gamma == built_in.gamma);
-  CHECK(from_schema.tau == built_in.tau);
-  CHECK(from_schema.alpha == built_in.alpha);
-  CHECK(from_schema.batch_size == built_in.batch_size);
-  CHECK(from_schema.actor_lr == built_in.actor_lr);
-  CHECK(from_schema.actor_init == built_in.actor_init);
-  CHECK(from_schema.critic_init == built_in.critic_init);
-  CHECK(from_schema.mcac == built_in.mcac);
+  // The schema is the one source of these values (tests/unit/sdk/schema_defaults_test.cpp checks every key).
+  const SacConfig c = SacConfig::from_json(defaults);
+  CHECK(c.hidden == std::vector<int>{256, 256});
+  CHECK(c.gamma == 0.99f);
+  CHECK(c.tau == 0.005f);
+  CHECK(c.alpha == 0.2f);
+  CHECK(c.batch_size == 256);
+  CHECK(c.actor_init == nn::Init::xavier_uniform);
+  CHECK(c.critic_init == nn::Init::pytorch_default);
+  CHECK_FALSE(c.mcac);
+  CHECK_FALSE(c.target_entropy.has_value());
 }

@@ -18,7 +18,7 @@ using algorithms::Td3Config;
 
 namespace {
 Td3Config small_config() {
-  Td3Config c;
+  Td3Config c = Td3Config::defaults();
   c.hidden = {32, 32};
   c.batch_size = 16;
   return c;

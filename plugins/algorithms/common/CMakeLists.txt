@@ -1,0 +1,5 @@
+# What SAC and TD3 share outside their update math (header-only): config keys, info, batch check,
+# checkpoint framing.
+add_library(siglab_actor_critic_common INTERFACE)
+target_include_directories(siglab_actor_critic_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(siglab_actor_critic_common INTERFACE siglab_base siglab::sdk)
