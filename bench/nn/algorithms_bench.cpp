@@ -9,7 +9,7 @@
 #include "cql.hpp"
 #include "gqe.hpp"
 #include "oefd.hpp"
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 
 #include <siglab/sdk/random.hpp>
 
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
     int64_t t = 0;
     for (const std::vector<int>& hidden : {std::vector<int>{256, 256}, std::vector<int>{64, 64}}) {
       const std::string h = std::to_string(hidden[0]) + "/" + std::to_string(hidden[1]);
-      algorithms::SacConfig sc;
+      algorithms::SacConfig sc = algorithms::SacConfig::defaults();
       sc.hidden = hidden;
       Windows one(256, 1, od, ad);
       if (wanted("sac") || wanted("gqe")) {
@@ -140,14 +140,14 @@ int main(int argc, char** argv) {
             seconds_per_call([&] { sac.act(one.obs.data(), 1, false, action.data()); }, 0.2));
       }
       if (wanted("td3")) {
-        algorithms::Td3Config tc;
+        algorithms::Td3Config tc = algorithms::Td3Config::defaults();
         tc.hidden = hidden;
         algorithms::Td3 td3(tc, od, ad, 1);
         row("td3", "batch 256, hidden " + h, od, ad, seconds_per_call([&] { td3.update(one.view, nullptr, t++); }, 0.5));
       }
       for (uint32_t n : {8u, 16u, 32u}) {
         if (!wanted("gqe")) break;
-        algorithms::GqeConfig gc;
+        algorithms::GqeConfig gc = algorithms::GqeConfig::defaults();
         gc.sac = sc;
         gc.n = n;
         algorithms::Gqe gqe(gc, od, ad, 1);
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
         }
       }
       if (wanted("oefd")) {
-        algorithms::OefdConfig oc;
+        algorithms::OefdConfig oc = algorithms::OefdConfig::defaults();
         oc.td3.hidden = hidden;
         algorithms::Oefd oefd(oc, od, ad, 1);
         Windows demos(128, 1, od, ad);
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     }
     for (const uint32_t batch : {1024u, 256u}) {
       if (!wanted("cql")) break;
-      algorithms::CqlConfig cc;  // hidden 32/32, N = 10
+      algorithms::CqlConfig cc = algorithms::CqlConfig::defaults();  // hidden 32/32, N = 10
       cc.sac.batch_size = batch;
       algorithms::Cql cql(cc, od, ad, 1);
       Windows b(batch, 1, od, ad);

@@ -1,6 +1,5 @@
 #include "run/run_config.hpp"
 
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -17,25 +16,34 @@ const json& run_config_schema() {
   return schema;
 }
 
-json load_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
+// A --set value is JSON when it parses as JSON and a plain string otherwise (name=sac), but a
+// number JSON cannot hold (1e400) is an error, not the string "1e400".
+json override_value(const std::string& assignment, const std::string& text) {
+  if (json::accept(text)) return parse_json_text(text, "--set " + assignment);
   try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw ConfigError(path + ": not valid JSON: " + e.what());
+    (void)parse_json_text(text, "--set " + assignment);
+  } catch (const ConfigError& e) {
+    if (std::string(e.what()).find("out of range") != std::string::npos) throw;
   }
+  return json(text);
 }
 
 void apply_override(json& config, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set " + assignment + ": expected key=value, e.g. trainer.total_timesteps=2000");
+  // Every string siglab stores is JSON, and JSON is UTF-8: a stray byte is refused here, not when
+  // the config is written out (found by the config fuzzer, tests/fuzz/regressions).
+  try {
+    (void)json(assignment).dump();
+  } catch (const json::type_error& e) {
+    std::string what = e.what();
+    if (const auto cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+    throw ConfigError("--set: not valid UTF-8 (" + what + ")");
+  }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  json value = json::accept(text) ? json::parse(text) : json(text);
+  json value = override_value(assignment, text);
   json* node = &config;
   std::stringstream parts(key);
   std::string part, walked;
@@ -78,8 +86,13 @@ RunConfig resolve_run_config(const json& raw) {
   tc.eval_episodes = t.at("eval_episodes").get<int64_t>();
   tc.log_every = t.at("log_every").get<int64_t>();
   tc.checkpoint_every = t.value("checkpoint_every", int64_t{0});  // absent: see the schema
+  tc.divergence_factor = t.value("divergence_factor", tc.divergence_factor);  // absent: as checkpoint_every
+  tc.divergence_fails = t.value("divergence_fails", tc.divergence_fails);
   const json& s = t.at("schedule");
   tc.schedule = {s.at("mode").get<std::string>(), s.at("switch_at").get<int64_t>(), s.at("f_less").get<double>()};
+  // Absent = off, and not filled in (like checkpoint_every), so existing run keys stay as they were.
+  tc.schedule.switch_back_after = s.value("switch_back_after", int64_t{0});
+  tc.schedule.switch_back_drop = s.value("switch_back_drop", 0.0);
   if (tc.schedule.mode == "adaptive" && !c.generator)
     throw ConfigError("trainer.schedule.mode: 'adaptive' follows the generator's switch, but no generator is set");
   if (tc.schedule.mode == "fixed" && tc.schedule.switch_at <= 0)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "run/json_schema.hpp"
+#include "run/json_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,11 @@ struct ScheduleConfig {
   std::string mode = "never";  // never | fixed | adaptive
   int64_t switch_at = 0;
   double f_less = 0.004;
+  // The switch-back guard (any generator; both 0 = off, the default): back to full interaction
+  // when switch_ready has read 0 for switch_back_after timesteps in a row, or when an evaluation
+  // after the switch scores switch_back_drop below the success rate at the switch.
+  int64_t switch_back_after = 0;
+  double switch_back_drop = 0.0;
 };
 
 struct TrainerConfig {
@@ -31,6 +37,8 @@ struct TrainerConfig {
   int64_t eval_episodes = 0;
   int64_t log_every = 0;
   int64_t checkpoint_every = 0;  // 0: only when a stop (a signal) ends the run early
+  double divergence_factor = 10.0;  // see DivergenceWatch; 0 = off
+  bool divergence_fails = false;    // a divergence event also fails the run
   ScheduleConfig schedule;
 };
 
@@ -50,9 +58,6 @@ struct RunConfig {
 
 // The host's own schema (schemas/run-config.schema.json).
 const nlohmann::json& run_config_schema();
-
-// Reads and parses a JSON file; ConfigError("FILE: ...") if missing or malformed.
-nlohmann::json load_json_file(const std::string& path);
 
 // Applies "dotted.key=value" to config; value is parsed as JSON, else taken as a string.
 // Intermediate objects are created; ConfigError if the form is wrong or a path crosses a non-object.

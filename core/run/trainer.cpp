@@ -1,7 +1,8 @@
 #include "run/trainer.hpp"
 
-#include "rl/replay_buffer.hpp"
+#include <siglab/rl/replay_buffer.hpp>
 #include "run/demonstrations.hpp"
+#include "run/divergence.hpp"
 #include "run/schedule.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,11 @@ namespace siglab::run {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A run failed by trainer.divergence_fails (thrown after the period that crossed is logged).
+struct Diverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -73,14 +79,35 @@ siglab_status policy_cb(void* ctx, const float* obs, uint32_t n, uint32_t /*obs_
 struct SinkContext {
   rl::ReplayBuffer* imagined;
   int64_t appended = 0;  // transitions in the current log period
+  std::string error;     // why the last append was refused, for the generator's failure message
 };
 
+bool all_finite(const float* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// Nothing non-finite enters the imagined buffer: a whole batch is refused before any of it is
+// stored, and the reason is kept so that the run's failure names the generator and what it sent.
 siglab_status append_cb(void* ctx, const siglab_batch* t) {
   auto* c = static_cast<SinkContext*>(ctx);
-  if (t == nullptr || t->seq_len > 1 || t->obs_dim != c->imagined->obs_dim() || t->act_dim != c->imagined->act_dim())
+  if (t == nullptr || t->seq_len > 1 || t->obs_dim != c->imagined->obs_dim() || t->act_dim != c->imagined->act_dim()) {
+    c->error = "the imagined batch's shape does not match the task";
     return SIGLAB_E_INVALID_ARGUMENT;
+  }
   for (uint32_t i = 0; i < t->n; ++i) {
-    if (!std::isfinite(t->reward[i])) return SIGLAB_E_NUMERIC;
+    const char* bad = !std::isfinite(t->reward[i])                                      ? "reward"
+                      : !all_finite(t->obs + size_t(i) * t->obs_dim, t->obs_dim)         ? "obs"
+                      : !all_finite(t->next_obs + size_t(i) * t->obs_dim, t->obs_dim)    ? "next_obs"
+                      : !all_finite(t->act + size_t(i) * t->act_dim, t->act_dim)         ? "act"
+                                                                                         : nullptr;
+    if (bad) {
+      c->error = "imagined transition " + std::to_string(i) + " of " + std::to_string(t->n) + " has a non-finite " + bad;
+      return SIGLAB_E_NUMERIC;
+    }
+  }
+  for (uint32_t i = 0; i < t->n; ++i) {
     c->imagined->add(t->obs + size_t(i) * t->obs_dim, t->act + size_t(i) * t->act_dim, t->reward[i],
                      t->next_obs + size_t(i) * t->obs_dim, t->mask ? t->mask[i] : 1.0f, false, true);
   }
@@ -138,10 +165,13 @@ struct Trainer::State {
   int64_t eval_round = 0;
   int64_t last_eval = -1;   // timestep of the last complete evaluation round
   int64_t last_logged = 0;  // timestep of the last complete log period
+  int64_t checked_eval = -1;  // the last evaluation the switch-back guard has seen
   int64_t checkpointed_at = -1;
   std::optional<Checkpoint> resume_from;  // set by restore()
   std::optional<double> eval_return, eval_success;
   siglab_advice advice{};
+  DivergenceWatch divergence;
+  double max_abs_reward = 0.0;  // the largest |level|, or the largest |reward| seen on a levelless task
   double period_env_s = 0, period_generator_train_s = 0, period_imagine_s = 0, period_update_s = 0,
          period_eval_s = 0;
   Clock::time_point start = Clock::now();
@@ -154,10 +184,12 @@ struct Trainer::State {
         eval_seed_base(RunSeeds::derive(c.seed).eval_env),
         real(spec.obs_dim, spec.act_dim, size_t(c.trainer.replay_capacity)),
         imagined(spec.obs_dim, spec.act_dim, size_t(c.trainer.imagined_capacity)), schedule(c.trainer.schedule),
-        obs(spec.obs_dim), next_obs(spec.obs_dim), act(spec.act_dim), env_act(spec.act_dim) {
+        obs(spec.obs_dim), next_obs(spec.obs_dim), act(spec.act_dim), env_act(spec.act_dim),
+        divergence(c.trainer.divergence_factor) {
+    for (float level : spec.reward_levels) max_abs_reward = std::max(max_abs_reward, double(std::fabs(level)));
     real_sampler_ctx = {&real, &rng, {}};
     start_sampler_ctx = {&real, &rng, {}};
-    sink_ctx = {&imagined, 0};
+    sink_ctx = {&imagined, 0, {}};
     real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
     start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
     policy_ctx = {&parts.algorithm, {}};
@@ -246,6 +278,7 @@ struct Trainer::State {
     ++env_steps;
     ++episode_length;
     episode_return += res.reward;
+    if (spec.reward_levels.empty()) max_abs_reward = std::max(max_abs_reward, double(std::fabs(res.reward)));
     real.add(obs.data(), act.data(), res.reward, next_obs.data(), res.terminated ? 0.0f : 1.0f, false, false);
     // The host enforces the spec's horizon too, so a plugin that forgets to truncate cannot run on.
     const bool truncated = res.truncated || episode_length >= int64_t(spec.horizon);
@@ -268,9 +301,12 @@ struct Trainer::State {
     t0 = Clock::now();
     try {
       parts.generator->imagine(start_sampler, policy, sink, t);
-    } catch (const std::exception& e) {
-      // A failure inside the policy callback is the algorithm's: say so with its own message.
+    } catch (const plugin::PluginError& e) {
+      // A failure inside the policy callback is the algorithm's: say so with its own message. One
+      // the sink refused is the generator's (its label leads the message): say what it sent.
       if (!policy_ctx.error.empty()) throw std::runtime_error(std::string(e.what()) + "; the policy said: " + policy_ctx.error);
+      if (!sink_ctx.error.empty())
+        throw plugin::PluginError(std::string(e.what()) + "; the host's sink refused it: " + sink_ctx.error, e.status());
       throw;
     }
     period_imagine_s += seconds_since(t0);
@@ -285,8 +321,12 @@ struct Trainer::State {
 
   void maybe_switch(int64_t t) {
     const bool ready = parts.generator && advice.switch_ready;
+    if (schedule.reduced()) {
+      maybe_switch_back(t, ready);
+      return;
+    }
     if (!schedule.should_switch(t, ready)) return;
-    schedule.switch_now(t);
+    schedule.switch_now(t, eval_success);
     nlohmann::json payload = {{"mode", tc.schedule.mode}, {"f_less", tc.schedule.f_less}};
     if (parts.generator) {
       payload["model_loss"] = advice.model_loss;
@@ -294,6 +334,21 @@ struct Trainer::State {
       payload["loss_std"] = advice.loss_std;
     }
     writer.event(t, env_steps, "switch", payload.dump());
+    writer.flush(env_steps);
+  }
+
+  // The switch-back guard: an events row of kind switch_back with the reason; the interaction
+  // rate is full again from the next timestep.
+  void maybe_switch_back(int64_t t, bool ready) {
+    std::optional<double> fresh;
+    if (last_eval > checked_eval) fresh = eval_success;
+    checked_eval = last_eval;
+    const std::string why = schedule.should_switch_back(ready, fresh);
+    if (why.empty()) return;
+    schedule.switch_back();
+    nlohmann::json payload = {{"reason", why}};
+    if (eval_success) payload["eval_success"] = *eval_success;
+    writer.event(t, env_steps, "switch_back", payload.dump());
     writer.flush(env_steps);
   }
 
@@ -365,7 +420,18 @@ struct Trainer::State {
     metrics.add("interaction/rate", schedule.interaction_rate());
     if (parts.generator) metrics.add("imagined/appended", double(sink_ctx.appended));
     sink_ctx.appended = 0;
-    for (const auto& [key, mean] : metrics.take_means()) writer.scalar(t, env_steps, key, mean);
+    std::string diverged;
+    for (const auto& [key, mean] : metrics.take_means()) {
+      writer.scalar(t, env_steps, key, mean);
+      if (const auto bound = divergence.crossed(key, mean, max_abs_reward, tc.gamma)) {
+        const nlohmann::json payload = {{"key", key}, {"value", mean}, {"bound", *bound},
+                                        {"factor", tc.divergence_factor}, {"max_abs_reward", max_abs_reward}};
+        writer.event(t, env_steps, "divergence", payload.dump());
+        if (diverged.empty())
+          diverged = "the algorithm diverged: " + key + " averaged " + std::to_string(mean) + " over the period, beyond " +
+                     std::to_string(*bound) + " (trainer.divergence_factor " + std::to_string(tc.divergence_factor) + ")";
+      }
+    }
     writer.timing(t, "env", period_env_s);
     writer.timing(t, "generator_train", period_generator_train_s);
     writer.timing(t, "imagine", period_imagine_s);
@@ -373,6 +439,22 @@ struct Trainer::State {
     writer.timing(t, "eval", period_eval_s);
     period_env_s = period_generator_train_s = period_imagine_s = period_update_s = period_eval_s = 0;
     writer.flush(env_steps);
+    if (!diverged.empty() && tc.divergence_fails) throw Diverged(diverged + "; trainer.divergence_fails is set");
+  }
+
+  // A plugin call that met NaN or Inf ends the run; the events table says so where SQL finds it
+  // (failure_reason has the full message). Returns whether the failing period is still to be
+  // logged (a divergence failure comes from log_period itself, after logging it).
+  bool note_failure(int64_t t, const std::exception_ptr& failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Diverged&) {
+      return false;
+    } catch (const plugin::PluginError& e) {
+      if (e.status() == SIGLAB_E_NUMERIC) writer.event(t, env_steps, "nan_abort", nlohmann::json{{"message", e.what()}}.dump());
+    } catch (...) {
+    }
+    return true;
   }
 
   // --- checkpoints ---------------------------------------------------------------------------
@@ -400,6 +482,7 @@ struct Trainer::State {
     w.put(eval_round);
     w.put(last_eval);
     w.put(last_logged);
+    w.put(checked_eval);
     put_optional(w, eval_return);
     put_optional(w, eval_success);
     w.put(advice.horizon);
@@ -432,6 +515,7 @@ struct Trainer::State {
     eval_round = r.get<int64_t>();
     last_eval = r.get<int64_t>();
     last_logged = r.get<int64_t>();
+    checked_eval = r.get<int64_t>();
     eval_return = get_optional(r);
     eval_success = get_optional(r);
     advice.horizon = r.get<uint32_t>();
@@ -575,7 +659,7 @@ struct Trainer::State {
     } catch (...) {
       // Keep what the failing period reported (the losses before a divergence matter most).
       try {
-        log_period(t);  // the failing timestep never reached its own log point
+        if (note_failure(t, std::current_exception())) log_period(t);  // it never reached its own log point
       } catch (...) {
       }
       throw;
@@ -612,5 +696,7 @@ Trainer::~Trainer() = default;
 void Trainer::restore(const Checkpoint& checkpoint, const std::string& path) { s_->restore(checkpoint, path); }
 
 Summary Trainer::run() { return s_->run(); }
+
+int64_t Trainer::env_steps() const { return s_->env_steps; }
 
 }  // namespace siglab::run

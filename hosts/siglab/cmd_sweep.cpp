@@ -48,6 +48,7 @@ Command add_sweep_expand(CLI::App& sweep) {
             try {
               const auto cells = sweep::expand_file(o->sweep_file);
               if (!o->out.empty()) {
+                refuse_overwrite("--out", o->out, {o->sweep_file});
                 sweep::write_manifest(o->out, cells);
                 std::cerr << "siglab sweep: " << cells.size() << " cells -> " << o->out << "\n";
               }

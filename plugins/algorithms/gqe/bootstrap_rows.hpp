@@ -6,7 +6,7 @@
 // the row is not read.
 #pragma once
 
-#include "nn/matrix.hpp"
+#include <siglab/nn/matrix.hpp>
 
 #include <siglab/abi/batch.h>
 

@@ -9,7 +9,7 @@ namespace {
 const std::string kSchema = sdk::extend_schema(Td3::config_schema, R"json({
   "properties": {
     "use_demos": {"default": true, "description": "seed the replay buffer with demonstrations (OEFD's behaviour cloning samples them)"},
-    "demo_batch_size": {"type": "integer", "default": 128, "minimum": 1, "description": "demonstration transitions per update for the behaviour-cloning loss"},
+    "demo_batch_size": {"type": "integer", "default": 128, "minimum": 1, "maximum": 65536, "description": "demonstration transitions per update for the behaviour-cloning loss"},
     "bc_weight": {"type": "number", "default": 1, "minimum": 0, "description": "lambda_BC, the weight of the Q-filtered behaviour-cloning loss"},
     "bc_decay": {"type": "number", "default": 1, "minimum": 0, "maximum": 1, "description": "lambda_BC is multiplied by this once per update (1: constant)"}
   }
@@ -21,10 +21,10 @@ const char* const Oefd::config_schema = kSchema.c_str();
 OefdConfig OefdConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "oefd", Oefd::config_schema);
   OefdConfig c;
-  c.td3 = Td3Config::read(r, c.td3);
-  c.demo_batch_size = r.get("demo_batch_size", c.demo_batch_size);
-  c.bc_weight = r.get("bc_weight", c.bc_weight);
-  c.bc_decay = r.get("bc_decay", c.bc_decay);
+  c.td3 = Td3Config::read(r);
+  r.read("demo_batch_size", c.demo_batch_size);
+  r.read("bc_weight", c.bc_weight);
+  r.read("bc_decay", c.bc_decay);
   r.require(c.td3.use_demos, "use_demos must stay true: the behaviour-cloning loss samples demonstrations");
   r.require(c.demo_batch_size >= 1, "demo_batch_size must be >= 1");
   r.require(c.bc_weight >= 0, "bc_weight must be >= 0");

@@ -1,5 +1,6 @@
 // Pendulum: Gymnasium's Pendulum-v1 dynamics, the classic task with a known answer that every
-// algorithm is checked on before the sparse tasks (spec/algorithms.md, "How we know they are right").
+// algorithm is checked on before the sparse tasks (docs/results.md).
+#include <siglab/sdk/config.hpp>
 #include <siglab/sdk/plugin.hpp>
 #include <siglab/sdk/random.hpp>
 
@@ -19,11 +20,12 @@ class Pendulum final : public siglab::sdk::Env {
     "type": "object", "additionalProperties": false,
     "properties": {
       "g": {"type": "number", "default": 10.0, "minimum": 0, "description": "gravity [m/s^2]"},
-      "horizon": {"type": "integer", "default": 200, "minimum": 1, "description": "steps per episode"}
+      "horizon": {"type": "integer", "default": 200, "minimum": 1, "maximum": 100000, "description": "steps per episode"}
     }})";
 
   explicit Pendulum(const siglab::sdk::Context& ctx)
-      : g_(ctx.config().at("g").get<double>()), horizon_(ctx.config().at("horizon").get<uint32_t>()) {}
+      : g_(siglab::sdk::ConfigReader(ctx.config(), name, config_schema).get<double>("g")),
+        horizon_(siglab::sdk::ConfigReader(ctx.config(), name, config_schema).get<uint32_t>("horizon")) {}
 
   siglab::sdk::EnvSpec spec() const override {
     siglab::sdk::EnvSpec s;

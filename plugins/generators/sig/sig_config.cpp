@@ -8,12 +8,12 @@ const char* const kSigConfigSchema = R"json({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "hidden": {"type": "array", "default": [256, 256], "description": "hidden widths of SIM, AVM and RIM (ReLU): three Linear layers in -> 256 -> 256 -> out"},
+    "hidden": {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 4096}, "maxItems": 16, "default": [256, 256], "description": "hidden widths of SIM, AVM and RIM (ReLU): three Linear layers in -> 256 -> 256 -> out"},
     "sim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of SIM f(s,a)"},
     "avm_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of AVM g(s,s')"},
     "rim_lr": {"type": "number", "default": 0.0003, "minimum": 0, "description": "Adam learning rate of RIM h(s')"},
-    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "description": "real transitions per SSG update"},
-    "train_every": {"type": "integer", "default": 1, "minimum": 1, "description": "one SSG update every k timesteps (1: every timestep, the paper); SII sees one loss per update, so k_consecutive and loss_window then count updates, and the held-out counts are per update"},
+    "batch_size": {"type": "integer", "default": 256, "minimum": 1, "maximum": 65536, "description": "real transitions per SSG update"},
+    "train_every": {"type": "integer", "default": 1, "minimum": 1, "maximum": 1000000, "description": "one SSG update every k timesteps (1: every timestep, the paper); SII sees one loss per update, so k_consecutive and loss_window then count updates, and the held-out counts are per update"},
     "avm": {"type": "boolean", "default": true, "description": "false: the w/o AVM ablation (L_SA = L_S)"},
     "standardize_delta": {"type": "boolean", "default": true, "description": "SIM's net predicts s' - s in units of its running mean/std (a fixed affine map inside f; the losses are unchanged)"},
     "std_floor": {"type": "number", "default": 0.001, "minimum": 0, "description": "smallest std the running input standardiser divides by"},
@@ -27,42 +27,42 @@ const char* const kSigConfigSchema = R"json({
     "r_max": {"type": "number", "default": 0.125, "minimum": 0, "maximum": 1, "description": "largest imagined share of a policy batch (table 1)"},
     "eps": {"type": "number", "default": 0.5, "minimum": 0, "description": "switch threshold on mu_t (table 1)"},
     "tau": {"type": "number", "default": 0.2, "minimum": 0, "description": "switch threshold on sigma_t (table 1)"},
-    "k_consecutive": {"type": "integer", "default": 1000, "minimum": 1, "description": "K: timesteps mu < eps and sigma < tau must hold in a row (eq. 14)"},
-    "loss_window": {"type": "integer", "default": 0, "minimum": 0, "description": "0: mu_t, sigma_t over all timesteps (eq. 13); N: over the last N"},
-    "horizon": {"type": "integer", "default": 0, "minimum": 0, "description": "h_env of eq. 11; 0 takes the task's horizon"},
-    "imagine_batch": {"type": "integer", "default": 1, "minimum": 1, "description": "B: B trajectories every B timesteps (1: one per timestep, the paper)"}
+    "k_consecutive": {"type": "integer", "default": 1000, "minimum": 1, "maximum": 100000000, "description": "K: timesteps mu < eps and sigma < tau must hold in a row (eq. 14)"},
+    "loss_window": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "0: mu_t, sigma_t over all timesteps (eq. 13); N: over the last N"},
+    "horizon": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "description": "h_env of eq. 11; 0 takes the task's horizon"},
+    "imagine_batch": {"type": "integer", "default": 1, "minimum": 1, "maximum": 100000, "description": "B: B trajectories every B timesteps (1: one per timestep, the paper)"}
   }
 })json";
 
 SigConfig SigConfig::from_json(const nlohmann::json& j) {
   const sdk::ConfigReader r(j, "sig", kSigConfigSchema);
   SigConfig c;
-  c.hidden = r.widths("hidden", c.hidden);
-  c.sim_lr = r.get("sim_lr", c.sim_lr);
-  c.avm_lr = r.get("avm_lr", c.avm_lr);
-  c.rim_lr = r.get("rim_lr", c.rim_lr);
-  c.batch_size = r.get("batch_size", c.batch_size);
-  c.train_every = r.get("train_every", c.train_every);
-  c.use_avm = r.get("avm", c.use_avm);
-  c.std_floor = r.get("std_floor", c.std_floor);
-  c.standardize_delta = r.get("standardize_delta", c.standardize_delta);
-  c.rim = r.choice("rim", c.rim, {{"levels", RimKind::levels}, {"l1", RimKind::l1}});
-  c.rim_weights = r.choice("rim_weights", c.rim_weights,
+  c.hidden = r.widths("hidden");
+  r.read("sim_lr", c.sim_lr);
+  r.read("avm_lr", c.avm_lr);
+  r.read("rim_lr", c.rim_lr);
+  r.read("batch_size", c.batch_size);
+  r.read("train_every", c.train_every);
+  r.read("avm", c.use_avm);
+  r.read("std_floor", c.std_floor);
+  r.read("standardize_delta", c.standardize_delta);
+  c.rim = r.choice<RimKind>("rim", {{"levels", RimKind::levels}, {"l1", RimKind::l1}});
+  c.rim_weights = r.choice<RimWeights>("rim_weights",
                            {{"balanced", RimWeights::balanced}, {"sqrt", RimWeights::sqrt}, {"none", RimWeights::none}});
-  c.rim_confidence = r.get("rim_confidence", c.rim_confidence);
-  c.eps0 = r.get("eps0", c.eps0);
-  c.holdout = r.get("holdout", c.holdout);
-  c.obs_bounds = r.choice("obs_bounds", c.obs_bounds,
+  r.read("rim_confidence", c.rim_confidence);
+  r.read("eps0", c.eps0);
+  r.read("holdout", c.holdout);
+  c.obs_bounds = r.choice<BoundsPolicy>("obs_bounds",
                           {{"clip", BoundsPolicy::clip}, {"cut", BoundsPolicy::cut}, {"off", BoundsPolicy::off}});
-  c.uncertain = r.choice("uncertain", c.uncertain,
+  c.uncertain = r.choice<UncertainPolicy>("uncertain",
                          {{"discard", UncertainPolicy::discard}, {"truncate", UncertainPolicy::truncate}});
-  c.r_max = r.get("r_max", c.r_max);
-  c.eps = r.get("eps", c.eps);
-  c.tau = r.get("tau", c.tau);
-  c.k_consecutive = r.get("k_consecutive", c.k_consecutive);
-  c.loss_window = r.get("loss_window", c.loss_window);
-  c.horizon = r.get("horizon", c.horizon);
-  c.imagine_batch = r.get("imagine_batch", c.imagine_batch);
+  r.read("r_max", c.r_max);
+  r.read("eps", c.eps);
+  r.read("tau", c.tau);
+  r.read("k_consecutive", c.k_consecutive);
+  r.read("loss_window", c.loss_window);
+  r.read("horizon", c.horizon);
+  r.read("imagine_batch", c.imagine_batch);
   r.require(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0, "learning rates must be >= 0");
   r.require(c.batch_size >= 1, "batch_size must be >= 1");
   r.require(c.train_every >= 1, "train_every must be >= 1");

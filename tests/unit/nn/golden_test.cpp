@@ -52,7 +52,7 @@ Scalars run(Algo& algo, const test::ScalarLog& log, const siglab_batch& batch, c
 }  // namespace
 
 TEST_CASE("golden scalars: SAC with automatic alpha", "[golden][sac]") {
-  algorithms::SacConfig c;
+  algorithms::SacConfig c = algorithms::SacConfig::defaults();
   c.hidden = {32, 32};
   c.batch_size = 64;
   c.auto_alpha = true;
@@ -78,7 +78,7 @@ TEST_CASE("golden scalars: SAC with automatic alpha", "[golden][sac]") {
 }
 
 TEST_CASE("golden scalars: TD3", "[golden][td3]") {
-  algorithms::Td3Config c;
+  algorithms::Td3Config c = algorithms::Td3Config::defaults();
   c.hidden = {32, 32};
   c.batch_size = 64;
   test::ScalarLog log;
@@ -97,7 +97,7 @@ TEST_CASE("golden scalars: TD3", "[golden][td3]") {
 }
 
 TEST_CASE("golden scalars: GQE on windows of 8 from a replay buffer", "[golden][gqe]") {
-  algorithms::GqeConfig c;
+  algorithms::GqeConfig c = algorithms::GqeConfig::defaults();
   c.sac.hidden = {32, 32};
   c.sac.batch_size = 64;
   c.n = 8;
@@ -121,7 +121,7 @@ TEST_CASE("golden scalars: GQE on windows of 8 from a replay buffer", "[golden][
 }
 
 TEST_CASE("golden scalars: OEFD with a demo batch", "[golden][oefd]") {
-  algorithms::OefdConfig c;
+  algorithms::OefdConfig c = algorithms::OefdConfig::defaults();
   c.td3.hidden = {32, 32};
   c.td3.batch_size = 64;
   c.demo_batch_size = 16;
@@ -145,7 +145,7 @@ TEST_CASE("golden scalars: OEFD with a demo batch", "[golden][oefd]") {
 }
 
 TEST_CASE("golden scalars: CQL", "[golden][cql]") {
-  algorithms::CqlConfig c;
+  algorithms::CqlConfig c = algorithms::CqlConfig::defaults();
   c.sac.batch_size = 64;
   c.samples = 4;
   test::ScalarLog log;

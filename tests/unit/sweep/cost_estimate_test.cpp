@@ -82,7 +82,7 @@ TEST_CASE("estimate: the switch schedule, demos, the generator and its train_eve
   CHECK(sweep::estimate(w, kCosts).generator_s == Approx(10000 * 2.5 / 1e3));
 }
 
-TEST_CASE("estimate: what the table lacks counts as 0 and is noted; the built-in table parses", "[sweep][estimate]") {
+TEST_CASE("estimate: what the table lacks counts as 0 and is noted, and the built-in table parses", "[sweep][estimate]") {
   sweep::CellWork w = sac_on_lift();
   w.algorithm = "ppo";
   w.env = "cartpole";
