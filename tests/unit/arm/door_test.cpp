@@ -46,7 +46,7 @@ bool grasp_lever(Door& env, std::vector<float>& obs, std::vector<float>& act, in
 }
 }  // namespace
 
-TEST_CASE("door: latched, pulling on the handle does not open it; turned, it opens", "[arm][door][physics]") {
+TEST_CASE("door: latched, pulling on the handle does not open it, turned, it opens", "[arm][door][physics]") {
   Door env{default_context()};
   std::vector<float> obs(46), act(7);
   env.reset(3, obs);

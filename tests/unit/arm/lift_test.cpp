@@ -41,7 +41,7 @@ TEST_CASE("lift reset: cube on the table near its centre, TCP above it, obs in t
   }
 }
 
-TEST_CASE("lift: the closed gripper holds the cube while lifting; the open one cannot lift it", "[arm][lift][physics]") {
+TEST_CASE("lift: the closed gripper holds the cube while lifting, the open one cannot lift it", "[arm][lift][physics]") {
   Lift env{default_context()};
   std::vector<float> obs(42), act(7);
   env.reset(7, obs);

@@ -83,7 +83,7 @@ TEST_CASE("gradient check catches a wrong gradient", "[nn][mlp]") {
   CHECK_FALSE(r.ok());
 }
 
-TEST_CASE("Mlp accumulate adds to existing gradients; none leaves them", "[nn][mlp]") {
+TEST_CASE("Mlp accumulate adds to existing gradients, none leaves them", "[nn][mlp]") {
   Fixture f(nn::MlpSpec{3, {8, 8}, 2, Activation::relu, Activation::identity}, 4);
   f.backward();
   const std::vector<float> g1(f.net.grads().begin(), f.net.grads().end());

@@ -77,7 +77,7 @@ TEST_CASE("OEFD actor gradient (-Q1 + lambda L_BC) matches central differences",
   CHECK(r.ok(0.2));  // the filter switches where Q1(s, pi) crosses Q1(s, a_E): those entries skip
 }
 
-TEST_CASE("OEFD asks for demos and a demo batch; the BC weight decays per update", "[oefd]") {
+TEST_CASE("OEFD asks for demos and a demo batch, the BC weight decays per update", "[oefd]") {
   OefdConfig c = small_config();
   c.bc_decay = 0.5f;
   Oefd oefd(c, 3, 2, 1);
@@ -92,7 +92,7 @@ TEST_CASE("OEFD asks for demos and a demo batch; the BC weight decays per update
   CHECK(oefd.actor_penalty(nullptr) == 0.0);
 }
 
-TEST_CASE("OEFD config: the schema's defaults; demos cannot be turned off", "[oefd][config]") {
+TEST_CASE("OEFD config: the schema's defaults, demos cannot be turned off", "[oefd][config]") {
   const auto schema = nlohmann::json::parse(Oefd::config_schema);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())

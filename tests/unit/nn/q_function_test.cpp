@@ -8,7 +8,7 @@
 
 using namespace siglab;
 
-TEST_CASE("QFunction action gradient matches central differences; params untouched", "[nn][q_function]") {
+TEST_CASE("QFunction action gradient matches central differences, params untouched", "[nn][q_function]") {
   sdk::Rng rng(4);
   nn::QFunction q(3, 2, {24, 24});
   q.net().init(nn::Init::pytorch_default, rng);

@@ -42,7 +42,7 @@ TEST_CASE("SAC critic loss gradient matches central differences (both critics)",
   }
 }
 
-TEST_CASE("SAC actor loss gradient matches central differences; critics get no weight gradients", "[sac][grad]") {
+TEST_CASE("SAC actor loss gradient matches central differences, critics get no weight gradients", "[sac][grad]") {
   SacConfig c = small_config();
   c.alpha = 0.3f;
   Sac sac(c, 3, 2, 3);
@@ -64,7 +64,7 @@ TEST_CASE("SAC actor loss gradient matches central differences; critics get no w
   CHECK(r.ok());
 }
 
-TEST_CASE("SAC target: MCAC is max(TD target, G) where G is finite; terminals drop the bootstrap", "[sac][mcac]") {
+TEST_CASE("SAC target: MCAC is max(TD target, G) where G is finite, terminals drop the bootstrap", "[sac][mcac]") {
   SacConfig plain = small_config(), mcac = small_config();
   mcac.mcac = true;
   Sac a(plain, 3, 2, 9), m(mcac, 3, 2, 9);  // same seed: same networks and noise

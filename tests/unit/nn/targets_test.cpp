@@ -21,7 +21,7 @@ TEST_CASE("critic_target: r + gamma mask v", "[rl][targets]") {
   CHECK(y[2] == Approx(0.5f - 1.8f));
 }
 
-TEST_CASE("MCAC: y = max(y, G) where G is finite; NaN keeps the TD target", "[rl][targets]") {
+TEST_CASE("MCAC: y = max(y, G) where G is finite, NaN keeps the TD target", "[rl][targets]") {
   const std::vector<float> r{0.0f, 0.0f, 0.0f, 0.0f}, mask{1.0f, 1.0f, 1.0f, 0.0f}, v{1.0f, 1.0f, 1.0f, 1.0f};
   const std::vector<float> G{5.0f, -5.0f, kNaN, 3.0f};
   std::vector<float> y(4);
@@ -99,7 +99,7 @@ TEST_CASE("lambda-return: lambda 0 is the one-step target, lambda 1 the mean of 
   CHECK(lambda_target(w, 3, 0.9f, 1.0f) == Approx((10.0 + 19.0 + 27.1) / 3.0).epsilon(1e-6));
 }
 
-TEST_CASE("lambda-return with MCAC: the first step's G bounds the target; NaN (imagined) keeps it", "[rl][targets][gqe][mcac]") {
+TEST_CASE("lambda-return with MCAC: the first step's G bounds the target, NaN (imagined) keeps it", "[rl][targets][gqe][mcac]") {
   Window w{{1, 2, 3, 1, 2, 3}, {1, 1, 1, 1, 1, 1}, {10, 20, 30, 10, 20, 30}, {100, -1, -1, kNaN, 100, 100}, {1, 1, 1, 1, 1, 1}};
   std::vector<float> y(2);
   rl::lambda_return_target(w.r, w.mask, w.valid, w.v, w.G, 3, {0.9f, 0.5f, true}, y);

@@ -41,7 +41,7 @@ TEST_CASE("TD3 critic loss gradient matches central differences", "[td3][grad]")
   }
 }
 
-TEST_CASE("TD3 actor loss gradient matches central differences; no critic weight gradients", "[td3][grad]") {
+TEST_CASE("TD3 actor loss gradient matches central differences, no critic weight gradients", "[td3][grad]") {
   Td3 td3(small_config(), 4, 2, 3);
   test::FakeBatch b(16, 4, 2, 4);
   for (int i = 0; i < 2; ++i)
@@ -114,7 +114,7 @@ TEST_CASE("TD3 MCAC target and exploration noise bounds", "[td3][mcac]") {
   CHECK(std::sqrt(sq / act.size()) == Approx(0.1).epsilon(0.5));  // N(0, 0.1^2), few samples
 }
 
-TEST_CASE("TD3 is deterministic given the seed; save/load resumes bit-exactly; NaN raises", "[td3][determinism]") {
+TEST_CASE("TD3 is deterministic given the seed, save/load resumes bit-exactly, NaN raises", "[td3][determinism]") {
   const Td3Config c = small_config();
   Td3 a(c, 4, 2, 31), b(c, 4, 2, 31);
   test::FakeBatch batch(16, 4, 2, 32);
@@ -137,15 +137,13 @@ TEST_CASE("TD3 is deterministic given the seed; save/load resumes bit-exactly; N
   } catch (const sdk::Error& e) {
     CHECK(e.status() == SIGLAB_E_NUMERIC);
   }
-  const auto schema = nlohmann::json::parse(Td3::config_schema);
-  nlohmann::json defaults = nlohmann::json::object();
-  for (const auto& [key, prop] : schema.at("properties").items())
-    if (prop.contains("default")) defaults[key] = prop.at("default");
-  const Td3Config s = Td3Config::from_json(defaults), d{};
-  CHECK(s.policy_noise == d.policy_noise);
-  CHECK(s.noise_clip == d.noise_clip);
-  CHECK(s.exploration_noise == d.exploration_noise);
-  CHECK(s.policy_delay == d.policy_delay);
-  CHECK(s.hidden == d.hidden);
+  // The schema is the one source of the defaults (Td3Config holds none): they are TD3's paper
+  // values, restated here so that a changed default is a failing test, not a silent change.
+  const Td3Config d = Td3Config::defaults();
+  CHECK(d.policy_noise == 0.2f);
+  CHECK(d.noise_clip == 0.5f);
+  CHECK(d.exploration_noise == 0.1f);
+  CHECK(d.policy_delay == 2);
+  CHECK(d.hidden == std::vector<int>{256, 256});
   CHECK_THROWS_AS(Td3Config::from_json(nlohmann::json{{"policy_delay", 0}}), sdk::Error);
 }

@@ -92,7 +92,7 @@ TEST_CASE("report: the reduction-ratio table equals v_reduction_ratio, with the 
              {"delta", "N/A", "30.00%"}});
 }
 
-TEST_CASE("report: the switch ablation equals v_switch_ablation; the AVM ablation splits by the flag", "[report]") {
+TEST_CASE("report: the switch ablation equals v_switch_ablation, the AVM ablation splits by the flag", "[report]") {
   test::TempDir dir("report");
   const auto path = grid_db(dir);
   const auto b = build(path);
@@ -128,7 +128,7 @@ TEST_CASE("report: the switch ablation equals v_switch_ablation; the AVM ablatio
                     {"syn", "sac", "lift", "sig", "fixed", "with", "1", "1", "400.0", "250.0", "250.0"}});
 }
 
-TEST_CASE("report: unsmoothed curves equal v_curve; smoothing changes them", "[report]") {
+TEST_CASE("report: unsmoothed curves equal v_curve, smoothing changes them", "[report]") {
   test::TempDir dir("report");
   const auto path = grid_db(dir);
   const auto b = build(path);

@@ -159,7 +159,7 @@ TEST_CASE("the descriptor refuses another ABI major and lists its components", "
   CHECK(d->components[0]->kind == SIGLAB_KIND_ENV);
 }
 
-TEST_CASE("an env spec from an ABI 1.0 peer has no demo count; a 1.1 one keeps it", "[sdk][abi]") {
+TEST_CASE("an env spec from an ABI 1.0 peer has no demo count, a 1.1 one keeps it", "[sdk][abi]") {
   siglab::sdk::EnvSpec spec;
   spec.obs_dim = 2;
   spec.act_dim = 1;
@@ -176,7 +176,7 @@ TEST_CASE("an env spec from an ABI 1.0 peer has no demo count; a 1.1 one keeps i
   CHECK(old.obs_dim == 2);
 }
 
-TEST_CASE("an env spec from an ABI 1.1 peer has no observation bounds; a 1.2 one keeps them", "[sdk][abi]") {
+TEST_CASE("an env spec from an ABI 1.1 peer has no observation bounds, a 1.2 one keeps them", "[sdk][abi]") {
   siglab::sdk::EnvSpec spec;
   spec.obs_dim = 3;
   spec.act_dim = 1;

@@ -122,7 +122,7 @@ TEST_CASE("describe names a cell by its axis values", "[sweep]") {
   CHECK(siglab::sweep::describe(grid(json::object())[0]) == "(base)");
 }
 
-TEST_CASE("rules set keys per cell after the axes; a list in when means any of", "[sweep]") {
+TEST_CASE("rules set keys per cell after the axes, a list in when means any of", "[sweep]") {
   const json rules = json::parse(R"([
     {"when": {"task": "lift", "algorithm": ["sac", "td3"]}, "set": {"trainer.total_timesteps": 200}},
     {"when": {"task": "lift"}, "set": {"trainer.schedule.switch_at": 100}}])");
