@@ -26,7 +26,9 @@ function(siglab_add_test name)
   # PROPERTIES takes key value pairs, and Catch.cmake's discovery script unescapes twice: a list
   # of labels must travel as one value with its semicolons escaped for both passes.
   string(REPLACE ";" "\\\\\\\\;" labels "${T_LABELS}")
-  catch_discover_tests(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
+  # --warn NoTests: a name the discovery mangled (it cut names at ';') matches no test, and Catch
+  # then fails instead of passing with nothing run.
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 # Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
