@@ -81,3 +81,7 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/siglabConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/siglabConfig.cmake ${CMAKE_BINARY_DIR}/siglabConfigVersion.cmake
               cmake/SiglabPlugin.cmake cmake/siglab_plugin.map
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/siglab)
+# What a user writes run configs against: the run-config schema (also compiled into the host) and
+# the example configs (quickstart, the paper's grids, the validation runs).
+install(FILES schemas/run-config.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/siglab/schemas)
+install(DIRECTORY experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/siglab/experiments FILES_MATCHING PATTERN "*.json")

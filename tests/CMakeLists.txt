@@ -11,9 +11,7 @@ target_compile_definitions(siglab_test_main PUBLIC
   SIGLAB_TEST_PLUGIN_DIR="${SIGLAB_PLUGIN_OUTPUT_DIR}"
   SIGLAB_TEST_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
 target_link_libraries(siglab_test_main PUBLIC SQLite::SQLite3)
-if(TARGET siglab)
-  target_compile_definitions(siglab_test_main PUBLIC SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
-endif()
+target_compile_definitions(siglab_test_main PUBLIC SIGLAB_TEST_HOST_EXE="$<TARGET_FILE:siglab>")
 
 # siglab_add_test(<name> SOURCES <files> [LINK <libs>] [LABELS <labels>] [TIMEOUT <s>])
 function(siglab_add_test name)
@@ -29,11 +27,10 @@ function(siglab_add_test name)
   catch_discover_tests(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-# Areas, in dependency order. A folder joins the build once it has a CMakeLists.txt.
+# Areas, in dependency order. Each must exist: a missing folder is a configure error, not a
+# silently smaller suite.
 add_subdirectory(fixtures)
 foreach(area layering unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/arm unit/sig unit/sweep unit/report
              plugins e2e e2e/sig e2e/sweep e2e/report fuzz)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()

@@ -85,7 +85,7 @@ struct ReportData {
   std::vector<SwitchAblationRow> switch_ablation;
 };
 
-// The scalars the report plots (SIG's switch inputs, spec/sig.md), by the spec's name, and the keys
+// The scalars the report plots (SIG's switch inputs, plugins/generators/sig/README.md), by the spec's name, and the keys
 // they may be stored under: the spec's names, or the SIG plugin's ABI-safe keys (plugins/generators/
 // sig/README.md). A run's points are read from the first of these keys it logged.
 struct LossKey {

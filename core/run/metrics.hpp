@@ -3,6 +3,7 @@
 #pragma once
 
 #include <siglab/base/bytes.hpp>
+#include <siglab/sdk/types.hpp>
 
 #include <map>
 #include <span>
@@ -20,6 +21,19 @@ class MetricAccumulator {
     sum += value;
     ++count;
   }
+  // A plugin's scalar: a key that breaks the ABI's rule is not stored, and the period's end fails
+  // the run naming it (a C callback cannot throw back into the plugin).
+  void add_reported(const char* key, double value) {
+    if (!siglab::sdk::valid_scalar_key(key)) {
+      refuse(std::string("scalar key \"") + (key ? key : "(null)") + "\" breaks the rule: 1 to 63 bytes of [a-z0-9_/.]");
+      return;
+    }
+    add(key, value);
+  }
+  // Remembers the first name refused in this period.
+  void refuse(std::string why) {
+    if (refused_.empty()) refused_ = "a plugin reported " + std::move(why);
+  }
   // Events plugins report; the trainer writes them with the current timestep.
   void add_event(std::string kind, std::string payload) { events_.emplace_back(std::move(kind), std::move(payload)); }
   std::vector<std::pair<std::string, std::string>> take_events() { return std::exchange(events_, {}); }
@@ -27,6 +41,7 @@ class MetricAccumulator {
 
   // Means of the period, in key order (deterministic), and a fresh period.
   std::vector<std::pair<std::string, double>> take_means() {
+    if (!refused_.empty()) throw std::runtime_error(std::exchange(refused_, {}));
     std::vector<std::pair<std::string, double>> out;
     out.reserve(sums_.size());
     for (const auto& [key, sc] : sums_) out.emplace_back(key, sc.first / double(sc.second));
@@ -77,6 +92,7 @@ class MetricAccumulator {
   }
 
   std::map<std::string, std::pair<double, long>> sums_;
+  std::string refused_;  // why the first refused name of this period was refused
   std::vector<std::pair<std::string, std::string>> events_;
 };
 

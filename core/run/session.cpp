@@ -40,11 +40,15 @@ void Session::log_cb(void*, int32_t level, const char* message) {
 }
 
 void Session::report_cb(void* ctx, const char* key, double value) {
-  if (key) static_cast<Session*>(ctx)->metrics_.add(key, value);
+  static_cast<Session*>(ctx)->metrics_.add_reported(key, value);
 }
 
 void Session::event_cb(void* ctx, const char* kind, const char* payload_json) {
-  if (!kind) return;
+  if (!siglab::sdk::valid_event_kind(kind)) {
+    static_cast<Session*>(ctx)->metrics_.refuse(std::string("event kind \"") + (kind ? kind : "(null)") +
+                                                "\" breaks the rule: 1 to 63 bytes of [a-z0-9_]");
+    return;
+  }
   // A payload that is not a JSON object is kept as a string inside one, never dropped.
   std::string payload = payload_json ? payload_json : "{}";
   if (!json::accept(payload) || !json::parse(payload).is_object()) payload = json({{"text", payload}}).dump();

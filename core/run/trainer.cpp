@@ -588,7 +588,7 @@ struct Trainer::State {
   // One timestep before its evaluation: interaction, the generator, the switch, the update.
   void train_step(int64_t t, int64_t min_real) {
     if (schedule.interacts()) interact(t);
-    // The generator starts with the policy's updates (spec/sig.md amendments): before them its
+    // The generator starts with the policy's updates (plugins/generators/sig/README.md): before them its
     // models would fit a handful of transitions and l0 would measure that, not the task.
     const bool policy_updates = info.batch_size > 0 && int64_t(real.size()) >= min_real;
     if (policy_updates) run_generator(t);

@@ -1,5 +1,5 @@
 # Merges per-run siglab databases (same schema version) into one new file: run ids renumbered,
-# experiments and metric keys matched by name. A stand-in until `siglab merge` (DESIGN.md) lands.
+# experiments and metric keys matched by name. A stand-in from before `siglab merge` (docs/database.md).
 #   python3 experiments/tools/merge_runs.py OUT.db RUN1.db RUN2.db ...
 import shutil, sqlite3, sys
 out, first, rest = sys.argv[1], sys.argv[2], sys.argv[3:]

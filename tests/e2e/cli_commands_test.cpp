@@ -18,6 +18,23 @@ TEST_CASE("siglab plugins lists the built-ins and shows refused libraries with t
   CHECK_THAT(r.out, Catch::Contains("ABI version 2.0, this siglab needs 1.x (it is 1.2)"));
 }
 
+TEST_CASE("siglab plugins says on stderr that libraries were refused, and --strict exits 2", "[e2e]") {
+  const std::string refused_dir = std::string(SIGLAB_TEST_FIXTURE_DIR) + "/abi_too_new";
+  Result r = run_siglab({"plugins", "--plugin-dir", refused_dir});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("siglab plugins: 1 library was refused"));
+  r = run_siglab({"plugins", "--strict", "--plugin-dir", refused_dir});
+  INFO(r.out);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--strict: exit code 2"));
+  r = run_siglab({"plugins", "--strict", "--json", "--plugin-dir", refused_dir});
+  CHECK(r.exit_code == 2);
+  // Nothing refused: --strict changes nothing, and stderr stays quiet.
+  r = run_siglab({"plugins", "--strict"});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, !Catch::Contains("refused"));
+}
+
 TEST_CASE("siglab plugins --json gives each component's schema", "[e2e]") {
   const Result r = run_siglab({"plugins", "--json"});
   REQUIRE(r.exit_code == 0);

@@ -1,4 +1,4 @@
-// The algorithm check of spec/algorithms.md, through the host as a user runs it: on Pendulum,
+// The algorithm check (docs/results.md), through the host as a user runs it: on Pendulum,
 // SAC and TD3 reach a mean evaluation return above -200 within 15,000 steps for 3 of 3 seeds,
 // read back from the database with SQL. Runs are stopped at 10,000 timesteps to keep CI short:
 // reaching -200 by then satisfies "within 15,000" (measured: by 4-7k, experiments/validation).

@@ -10,7 +10,7 @@ World::World(const WorldParams& params, const siglab::sdk::Host* host) : params_
   ensure_ode();
   install_handlers();
   // Each world gets its own self-threaded implementation: with ODE's single global default,
-  // two worlds stepping in two threads abort in ReleaseAJob (measured; see DESIGN.md).
+  // two worlds stepping in two threads abort in ReleaseAJob (measured).
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   world_ = dWorldCreate();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);

@@ -80,7 +80,7 @@ TEST_CASE("GQE updates on windows are deterministic given the seed and resume bi
   CHECK(a.save_state() == resumed.save_state());
 }
 
-TEST_CASE("GQE config: the schema's defaults; n and lambda are checked; SAC refuses them", "[gqe][config]") {
+TEST_CASE("GQE config: the schema's defaults, n and lambda are checked, SAC refuses them", "[gqe][config]") {
   const auto schema = nlohmann::json::parse(Gqe::config_schema);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())

@@ -92,7 +92,7 @@ TEST_CASE("OEFD asks for demos and a demo batch; the BC weight decays per update
   CHECK(oefd.actor_penalty(nullptr) == 0.0);
 }
 
-TEST_CASE("OEFD config: the schema's defaults; demos cannot be turned off", "[oefd][config]") {
+TEST_CASE("OEFD config: the schema's defaults, and demos cannot be turned off", "[oefd][config]") {
   const auto schema = nlohmann::json::parse(Oefd::config_schema);
   nlohmann::json defaults = nlohmann::json::object();
   for (const auto& [key, prop] : schema.at("properties").items())

@@ -1,4 +1,4 @@
-// Monte Carlo returns as spec/algorithms.md defines them, against hand-computed values.
+// Monte Carlo returns as rl/mc_returns.hpp defines them, against hand-computed values.
 #include <catch2/catch.hpp>
 
 #include <siglab/rl/mc_returns.hpp>

@@ -149,9 +149,12 @@ TEST_CASE("write_state follows the two-call idiom", "[sdk]") {
   CHECK(out[2] == 3);
 }
 
-TEST_CASE("the descriptor refuses another ABI major and lists its components", "[sdk]") {
+TEST_CASE("the descriptor answers every host, with its own ABI version, and lists its components", "[sdk]") {
   using siglab::sdk::detail::descriptor;
-  CHECK(descriptor<CountingEnv>("lib", "1.0.0", (2u << 16)) == nullptr);
+  // Another major gets the descriptor too: the host refuses it with the upgrade/rebuild hint.
+  const auto* future = descriptor<CountingEnv>("lib", "1.0.0", (2u << 16));
+  REQUIRE(future != nullptr);
+  CHECK(future->abi_version == SIGLAB_ABI_VERSION);
   const auto* d = descriptor<CountingEnv>("lib", "1.0.0", SIGLAB_ABI_VERSION);
   REQUIRE(d != nullptr);
   REQUIRE(d->component_count == 1);

@@ -1,7 +1,4 @@
 # Unit tests of the SIG generator's classes (siglab_sig_core, linked as a static library).
-if(NOT TARGET siglab_sig_core)
-  return()
-endif()
 siglab_add_test(siglab_sig_test
   SOURCES ssg_test.cpp reward_filter_test.cpp reward_model_test.cpp sii_test.cpp imagination_test.cpp sig_test.cpp
   LINK siglab_sig_core

@@ -5,9 +5,7 @@ siglab_add_test(sweep_unit_tests
   LABELS unit)
 
 # The paper sweeps against the built-in plugins' config readers.
-if(TARGET siglab_gqe_core AND TARGET siglab_oefd_core AND TARGET siglab_cql_core AND TARGET siglab_sig_core)
-  siglab_add_test(paper_sweeps_plugins_test
-    SOURCES paper_sweeps_plugins_test.cpp
-    LINK siglab_sweep siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_sig_core
-    LABELS unit)
-endif()
+siglab_add_test(paper_sweeps_plugins_test
+  SOURCES paper_sweeps_plugins_test.cpp
+  LINK siglab_sweep siglab_gqe_core siglab_oefd_core siglab_cql_core siglab_sig_core
+  LABELS unit)

@@ -45,8 +45,10 @@ typedef struct siglab_plugin_descriptor {
 
 #define SIGLAB_PLUGIN_ENTRY_SYMBOL "siglab_plugin_entry"
 
-/* The single exported symbol. host_abi_version is the host's SIGLAB_ABI_VERSION; a plugin that
- * cannot serve that major returns NULL (the host then reports the library as incompatible). */
+/* The single exported symbol. host_abi_version is the host's SIGLAB_ABI_VERSION. Return the
+ * descriptor even for another major: its struct_size and abi_version come first in every major,
+ * and from them the host tells the user which side to upgrade ("upgrade siglab" / "rebuild the
+ * plugin"). NULL means the plugin declines this host for its own reasons. */
 typedef const siglab_plugin_descriptor* (*siglab_plugin_entry_fn)(uint32_t host_abi_version);
 
 #ifdef __cplusplus

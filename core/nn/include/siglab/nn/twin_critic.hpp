@@ -1,5 +1,5 @@
 // siglab nn: the twin critics every algorithm here shares (SAC, TD3 and the three built on them):
-// two Q-functions Q_1, Q_2 with target copies Qbar_i and one Adam each (algorithms.md, "SAC").
+// two Q-functions Q_1, Q_2 with target copies Qbar_i and one Adam each (docs/architecture.md, "The algorithms, and what they share").
 //
 //   target_min      min_i Qbar_i(s', a')                    the bootstrap of every target
 //   mse             sum_i mean (Q_i(s,a) - y)^2              gradients of both critics overwritten

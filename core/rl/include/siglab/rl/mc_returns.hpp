@@ -1,4 +1,4 @@
-// Monte Carlo returns of one finished episode (spec/algorithms.md, "Replay data"): the last
+// Monte Carlo returns of one finished episode (docs/architecture.md, "The algorithms, and what they share"): the last
 // transition gets G_T = r_T if it was terminal, else r_T / (1 - gamma) (a timeout: the episode
 // would have gone on paying about r_T forever); then backwards G_t = r_t + gamma * mask_t * G_{t+1}.
 #pragma once

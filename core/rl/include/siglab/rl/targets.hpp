@@ -1,5 +1,5 @@
 // siglab rl: the critic target every algorithm shares, so MCAC is one option rather than five
-// copies (spec: algorithms.md, "MCAC").
+// copies (Wilcox et al. 2022, MCAC; docs/architecture.md).
 //
 //   y_i = r_i + gamma * mask_i * v_i             v_i: the algorithm's bootstrap value of s'_i
 //   MCAC: y_i = max(y_i, G_i) where G_i is finite (imagined transitions carry NaN and keep y_i)

@@ -11,9 +11,10 @@
 
 namespace siglab::sdk {
 
-// Everything a component's constructor gets. `config` is already validated against the
-// component's schema and has every default filled in, so `config.at("key")` is safe for every
-// key the schema declares.
+// Everything a component's constructor gets. Through the host, `config` is already validated
+// against the component's schema with every default filled in; built directly (tests, other
+// hosts) it may be "{}". Read it with sdk::ConfigReader (config.hpp), which takes a missing key's
+// value from the schema, so the schema stays the one place a default is written.
 class Context {
  public:
   explicit Context(const siglab_create_args& args)
@@ -47,12 +48,20 @@ class Host {
   void log(int32_t level, const std::string& message) const {
     if (host_ && host_->log) host_->log(host_->context, level, message.c_str());
   }
-  // Scalars are averaged by the host over a log period; report every update.
+  // Scalars are averaged by the host over a log period; report every update. key: 1 to 63 bytes of
+  // [a-z0-9_/.], else SIGLAB_E_INVALID_ARGUMENT (checked with or without a host).
   void report(const char* key, double value) const {
+    if (!valid_scalar_key(key))
+      throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string("scalar key \"") + (key ? key : "(null)") +
+                                                 "\" breaks the rule: 1 to 63 bytes of [a-z0-9_/.]");
     if (host_ && host_->report_scalar) host_->report_scalar(host_->context, key, value);
   }
-  // A rare fact for the events table, at the current timestep; payload is a JSON object.
+  // A rare fact for the events table, at the current timestep; payload is a JSON object. kind: 1
+  // to 63 bytes of [a-z0-9_].
   void event(const char* kind, const std::string& payload_json) const {
+    if (!valid_event_kind(kind))
+      throw Error(SIGLAB_E_INVALID_ARGUMENT, std::string("event kind \"") + (kind ? kind : "(null)") +
+                                                 "\" breaks the rule: 1 to 63 bytes of [a-z0-9_]");
     if (host_ && host_->struct_size >= offsetof(siglab_host, report_event) + sizeof(host_->report_event) &&
         host_->report_event)
       host_->report_event(host_->context, kind, payload_json.c_str());

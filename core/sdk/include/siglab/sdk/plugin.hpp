@@ -284,10 +284,12 @@ const siglab_component* component() {
   return &c;
 }
 
+// The same descriptor whatever the host's ABI: on another major the host reads its abi_version
+// (struct_size and abi_version lead the struct in every major) and refuses the library saying
+// which side to upgrade or rebuild; a NULL here would only say "declined".
 template <class... Ts>
 const siglab_plugin_descriptor* descriptor(const char* library_name, const char* library_version,
-                                           uint32_t host_abi_version) {
-  if (SIGLAB_ABI_MAJOR(host_abi_version) != SIGLAB_ABI_VERSION_MAJOR) return nullptr;
+                                           uint32_t /*host_abi_version*/) {
   static const siglab_component* const components[] = {component<Ts>()...};
   static const siglab_plugin_descriptor d = {sizeof(siglab_plugin_descriptor), SIGLAB_ABI_VERSION,
                                              library_name, library_version,

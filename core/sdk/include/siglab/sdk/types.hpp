@@ -131,6 +131,23 @@ struct Advice {
   double loss_std = 0.0;
 };
 
+// The naming rules of the ABI (siglab/abi/common.h) for what a plugin reports: a scalar key is 1 to
+// 63 bytes of [a-z0-9_/.] ("loss/critic"), an event kind 1 to 63 bytes of [a-z0-9_]. The database
+// and the SQL over it rely on them; sdk::Host refuses a bad name at the call, the host at its
+// callback (a C plugin's run then fails naming the key).
+inline bool valid_report_name(const char* name, bool allow_path) {
+  if (name == nullptr) return false;
+  std::size_t n = 0;
+  for (; name[n] != '\0'; ++n) {
+    const char c = name[n];
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || (allow_path && (c == '/' || c == '.'));
+    if (!ok || n >= 63) return false;
+  }
+  return n > 0;
+}
+inline bool valid_scalar_key(const char* key) { return valid_report_name(key, true); }
+inline bool valid_event_kind(const char* kind) { return valid_report_name(kind, false); }
+
 // Copies `filled` into a caller struct whose first field is struct_size, writing no further than
 // the caller's struct_size says and keeping that field as the caller set it.
 template <class T>
