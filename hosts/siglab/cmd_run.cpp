@@ -41,14 +41,31 @@ struct Options {
   bool quiet = false;
 };
 
+// Checkpoints name the build that wrote them: a rebuilt siglab may lay out its state otherwise.
+std::string host_build() { return plugin::sha256_file("/proc/self/exe"); }
+
 // The run to continue, if any: --resume's, or a sweep cell's newest unfinished attempt when it
-// left a checkpoint (without one the cell starts a new attempt, as before checkpoints existed).
-int64_t run_to_resume(const Options& o, const std::string& run_key) {
+// left a checkpoint that this build, config and plugins can load. Without one the cell starts a
+// new attempt, as before checkpoints existed; so does a cell whose checkpoint another build wrote
+// (a sweep spread over sessions with a rebuild between them would otherwise be refused for good).
+// An explicit --resume is never redirected: a checkpoint that does not fit is refused.
+int64_t run_to_resume(const Options& o, const std::string& run_key, const run::Session& session) {
   if (o.resume > 0) return o.resume;
   if (run_key.empty() || !std::filesystem::exists(o.db)) return 0;
   const auto database = db::Database::open(o.db);
   const int64_t id = db::latest_unfinished_run(database, run_key);
-  return id > 0 && std::filesystem::exists(run::checkpoint_path(o.db, id)) ? id : 0;
+  const std::string path = run::checkpoint_path(o.db, id);
+  if (id <= 0 || !std::filesystem::exists(path)) return 0;
+  try {
+    const run::Checkpoint c = run::read_checkpoint(path);
+    run::check_identity(path, c.identity,
+                        run::checkpoint_identity(id, host_build(), session.config(), session.plugins_json()));
+    return id;
+  } catch (const run::CheckpointError& e) {
+    std::cerr << "siglab run: cell " << run_key << ": not resuming run " << id << " (" << e.what()
+              << "); starting a new attempt\n";
+    return 0;
+  }
 }
 
 // "-3", "x" or 2^64 are not seeds: said with the option's name, exit 2 (CLI11 reports it).
@@ -109,7 +126,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
     auto config = run::resolve_run_config(raw);
     const auto registry = load_registry(o.plugin_dirs);
     session = std::make_unique<run::Session>(std::move(config), registry);
-    resume_id = run_to_resume(o, run_key);
+    resume_id = run_to_resume(o, run_key, *session);
   } catch (const std::exception& e) {
     std::cerr << "siglab run: " << e.what() << "\n";
     return kExitUsage;
@@ -122,12 +139,11 @@ int run_experiment(const Options& o, const std::string& command_line) {
   std::optional<run::Checkpoint> checkpoint;
   run::CheckpointPlan plan;
   try {
-    // Checkpoints name the build that wrote them: a rebuilt siglab may lay out its state otherwise.
-    const std::string host_build = plugin::sha256_file("/proc/self/exe");
+    const std::string build = host_build();
     database = std::make_unique<db::Database>(db::Database::open(o.db));
     if (resume_id > 0) {
       plan.path = run::checkpoint_path(o.db, resume_id);
-      plan.identity = run::checkpoint_identity(resume_id, host_build, config, session->plugins_json());
+      plan.identity = run::checkpoint_identity(resume_id, build, config, session->plugins_json());
       checkpoint = run::read_checkpoint(plan.path);
       run::check_identity(plan.path, checkpoint->identity, plan.identity);
       writer = std::make_unique<db::RunWriter>(*database, resume_id);
@@ -149,7 +165,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
       info.run_key = run_key;
       writer = std::make_unique<db::RunWriter>(*database, info);
       plan.path = run::checkpoint_path(o.db, writer->run_id());
-      plan.identity = run::checkpoint_identity(writer->run_id(), host_build, config, session->plugins_json());
+      plan.identity = run::checkpoint_identity(writer->run_id(), build, config, session->plugins_json());
     }
   } catch (const db::DbError& e) {
     std::cerr << "siglab run: " << e.what() << "\n";

@@ -252,3 +252,28 @@ TEST_CASE("a finished run is not resumed", "[e2e][resume]") {
   CHECK_THAT(r.out, Catch::Contains("run 1 has finished; there is nothing to resume"));
   CHECK(run_siglab({"run", "--resume", "9", "--db", db}).exit_code == 2);
 }
+
+TEST_CASE("a sweep cell whose checkpoint this build cannot load starts a new attempt instead of failing for good",
+          "[e2e][resume]") {
+  TempDir dir("cell-stale-ckpt");
+  write_file(dir.file("base.json"), kShortRun);
+  write_file(dir.file("sweep.json"), R"({"base": "base.json", "axes": {"seed": [6]}})");
+  REQUIRE(run_siglab({"sweep", "expand", dir.file("sweep.json"), "--out", dir.file("cells.jsonl")}).exit_code == 0);
+  const std::string db = dir.file("cell.db");
+  REQUIRE(run_siglab({"run", "--manifest", dir.file("cells.jsonl"), "--index", "0", "--db", db, "--quiet"}).exit_code == 0);
+  // As a session that ended mid-cell and a rebuild leave it: the attempt unfinished, its
+  // checkpoint one this build does not take.
+  REQUIRE(shell("sqlite3 " + db + " \"UPDATE runs SET status = 'interrupted', finished_at = NULL\"").exit_code == 0);
+  fs::create_directories(fs::path(ckpt_of(db)).parent_path());
+  write_file(ckpt_of(db), "a checkpoint written by another build");
+  const Result again = run_siglab({"run", "--manifest", dir.file("cells.jsonl"), "--index", "0", "--db", db, "--quiet"});
+  INFO(again.out);
+  CHECK(again.exit_code == 0);
+  CHECK_THAT(again.out, Catch::Contains("not resuming run 1") && Catch::Contains("starting a new attempt"));
+  CHECK(query(db, "SELECT run_id, status FROM runs ORDER BY run_id") == Rows{{"1", "interrupted"}, {"2", "finished"}});
+  // An explicit --resume is never redirected: it is refused, the run left as it was.
+  write_file(ckpt_of(db), "a checkpoint written by another build");
+  const Result refused = run_siglab({"run", "--resume", "1", "--db", db, "--quiet"});
+  CHECK(refused.exit_code == 2);
+  CHECK(query_one(db, "SELECT status FROM runs WHERE run_id = 1") == "interrupted");
+}
