@@ -15,6 +15,14 @@
 namespace siglab {
 extern const char* const kGitRevision;
 extern const char* const kVersion;
+// How this executable was built (cmake/WriteBuildInfo.cmake): "GNU 12.2.0", "Release", the
+// project-wide compile flags, whether they include -march=native (SIGLAB_NATIVE) and the
+// architecture the compiler resolved it to on the build machine ("" when not native).
+extern const char* const kCompiler;
+extern const char* const kBuildType;
+extern const char* const kBuildFlags;
+extern const bool kNativeBuild;
+extern const char* const kNativeArch;
 }  // namespace siglab
 
 namespace siglab::cli {

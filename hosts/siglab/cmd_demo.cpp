@@ -2,14 +2,13 @@
 // records the episodes (kind demo) as a run of its own (algorithm "demonstrator").
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "platform_info.hpp"
 
 #include "db/experiment_db.hpp"
 #include "run/demonstrations.hpp"
 #include "run/run_config.hpp"
 
 #include <siglab/sdk/random.hpp>
-
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -51,13 +50,12 @@ int run_demo(const Options& o, const std::string& command_line) {
                                                   {"version", env->component().version()},
                                                   {"file", env->component().library->path()},
                                                   {"sha256", env->component().library->sha256()}}}).dump();
-      char host[256] = {0};
-      gethostname(host, sizeof host - 1);
-      info.host = host;
+      info.host = hostname();
       info.git_revision = kGitRevision;
       info.host_version = kVersion;
       info.command_line = command_line;
       writer = std::make_unique<db::RunWriter>(*database, info);
+      writer->event(0, 0, "platform", platform_payload().dump());
     } catch (const std::exception& e) {
       std::cerr << "siglab demo: " << e.what() << "\n";
       return kExitUsage;

@@ -6,6 +6,7 @@
 // bad config writes nothing and a bad checkpoint leaves the run as it was.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "platform_info.hpp"
 #include "progress.hpp"
 #include "run_signals.hpp"
 
@@ -16,8 +17,6 @@
 #include "run/trainer.hpp"
 #include "sweep/manifest.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -25,11 +24,6 @@
 
 namespace siglab::cli {
 namespace {
-
-std::string hostname() {
-  char name[256] = {0};
-  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
-}
 
 struct Options {
   std::string config_path, db = "siglab.db";
@@ -164,6 +158,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
       info.total_timesteps = config.trainer.total_timesteps;
       info.run_key = run_key;
       writer = std::make_unique<db::RunWriter>(*database, info);
+      writer->event(0, 0, "platform", platform_payload().dump());
       plan.path = run::checkpoint_path(o.db, writer->run_id());
       plan.identity = run::checkpoint_identity(writer->run_id(), build, config, session->plugins_json());
     }
@@ -194,6 +189,9 @@ int run_experiment(const Options& o, const std::string& command_line) {
       const nlohmann::json payload = {{"checkpoint", plan.path}, {"phase", int(checkpoint->phase)}};
       db::resume_run(*database, resume_id, checkpoint->marks, checkpoint->timestep, checkpoint->env_steps,
                      payload.dump());
+      // A resume may run on another machine (the checkpoint asks for the same build, not the same
+      // CPU): say where this part ran.
+      writer->event(checkpoint->timestep, checkpoint->env_steps, "platform", platform_payload().dump());
       if (!o.quiet)
         std::cerr << "siglab: resuming run " << resume_id << " at timestep " << checkpoint->timestep << " from "
                   << plan.path << "\n";

@@ -5,6 +5,8 @@
 #include "host.hpp"
 #include "sqlite_rows.hpp"
 
+#include <fstream>
+
 using namespace siglab::test;
 
 TEST_CASE("the quickstart config writes a finished run with scalars, eval episodes and its config", "[e2e]") {
@@ -43,6 +45,31 @@ TEST_CASE("the same seed gives identical scalars and episodes, another seed does
   const auto a_e = query(dir.file("a.db"), episodes);
   CHECK(a_e == query(dir.file("b.db"), episodes));
   CHECK(a_e != query(dir.file("c.db"), episodes));
+}
+
+TEST_CASE("a run records the CPU model and the build's flags it ran with, for reproducing it", "[e2e]") {
+  TempDir dir("platform");
+  const std::string db = dir.file("p.db");
+  REQUIRE(run_siglab({"run", write_config(dir, kShortRun), "--db", db, "--quiet"}).exit_code == 0);
+  REQUIRE(query_one(db, "SELECT count(*) FROM events WHERE kind = 'platform' AND timestep = 0") == "1");
+  auto field = [&](const std::string& key) {
+    return query_one(db, "SELECT json_extract(payload, '$." + key + "') FROM events WHERE kind = 'platform'");
+  };
+  // The model name as /proc/cpuinfo gives it, read here independently.
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model;
+  while (model.empty() && std::getline(cpuinfo, line))
+    if (line.rfind("model name", 0) == 0) model = line.substr(line.find_first_not_of(" \t", line.find(':') + 1));
+  if (!model.empty()) CHECK(field("cpu").rfind(model + " (", 0) == 0);
+  CHECK_THAT(field("cpu"), Catch::Contains(" family ") && Catch::Contains(" model ") && Catch::Contains(" stepping "));
+  CHECK_THAT(field("flags"), Catch::Contains("-Wall -Wextra"));
+  CHECK(!field("compiler").empty());
+  CHECK(field("git_revision") == query_one(db, "SELECT git_revision FROM runs"));
+  CHECK(field("host") == query_one(db, "SELECT host FROM runs"));
+  // native says whether the flags hold -march=native, and only then is the resolved arch named.
+  const bool native = field("native") == "1";
+  CHECK(native == (field("flags").find("-march=native") != std::string::npos));
+  if (!native) CHECK(field("march_native").empty());
 }
 
 TEST_CASE("overrides with --set are applied and recorded in the stored config", "[e2e]") {

@@ -107,6 +107,10 @@ void kill_and_resume(const std::string& json, const char* tag) {
   resume_and_compare(db, reference);
   CHECK(query_one(db, "SELECT status || ' ' || count(*) FROM runs") == "finished 1");
   CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'resume'") == "1");
+  // Where each part ran: one platform event at the start, one at the resume's timestep.
+  CHECK(query_one(db, "SELECT count(*) FROM events WHERE kind = 'platform'") == "2");
+  CHECK(query_one(db, "SELECT count(*) FROM events e JOIN events r ON r.kind = 'resume' AND e.kind = 'platform' "
+                      "AND e.timestep = r.timestep") == "1");
   CHECK(query_one(db, "SELECT (SELECT env_steps FROM runs) = (SELECT max(env_steps) FROM scalars)") == "1");
 }
 

@@ -17,7 +17,7 @@ inline Rows run_tables(const std::string& db) {
   for (auto& r : query(db, "SELECT 'episode', timestep, env_steps, kind, printf('%.17g', return) || ' ' || length || ' ' || "
                            "success FROM episodes ORDER BY episode_id"))
     all.push_back(r);
-  for (auto& r : query(db, "SELECT 'event', timestep, env_steps, kind, payload FROM events WHERE kind <> 'resume' "
+  for (auto& r : query(db, "SELECT 'event', timestep, env_steps, kind, payload FROM events WHERE kind NOT IN ('resume', 'platform') "
                            "ORDER BY event_id"))
     all.push_back(r);
   return all;

@@ -1,0 +1,53 @@
+#include "platform_info.hpp"
+
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+
+namespace siglab::cli {
+
+std::string hostname() {
+  char name[256] = {0};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+namespace {
+
+// The first processor's "key : value" fields of /proc/cpuinfo.
+std::string cpuinfo_field(const std::string& key) {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) break;  // the end of the first processor's block
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const auto name_end = line.find_last_not_of(" \t", colon - 1);
+    if (name_end == std::string::npos || line.compare(0, name_end + 1, key) != 0 || name_end + 1 != key.size()) continue;
+    const auto start = line.find_first_not_of(" \t", colon + 1);
+    return start == std::string::npos ? "" : line.substr(start);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string cpu_model() {
+  const std::string name = cpuinfo_field("model name");
+  if (name.empty()) return "unknown";
+  // Virtual machines often hide the model behind a generic name ("Intel(R) Xeon(R) Processor"):
+  // family, model and stepping still tell the core apart.
+  return name + " (" + cpuinfo_field("vendor_id") + " family " + cpuinfo_field("cpu family") + " model " +
+         cpuinfo_field("model") + " stepping " + cpuinfo_field("stepping") + ")";
+}
+
+nlohmann::json platform_payload() {
+  return {{"host", hostname()},         {"cpu", cpu_model()},
+          {"compiler", kCompiler},      {"build_type", kBuildType},
+          {"native", kNativeBuild},     {"march_native", kNativeArch},
+          {"flags", kBuildFlags},
+          {"git_revision", kGitRevision}};
+}
+
+}  // namespace siglab::cli
