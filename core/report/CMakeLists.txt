@@ -6,8 +6,11 @@ add_library(siglab_report STATIC
   data.cpp
   groups.cpp
   html.cpp
+  markdown.cpp
+  paper_table.cpp
   report.cpp
   section_aggregate.cpp
+  section_cells.cpp
   section_curves.cpp
   section_interaction.cpp
   section_losses.cpp
@@ -16,4 +19,4 @@ add_library(siglab_report STATIC
   svg.cpp
   table.cpp)
 target_include_directories(siglab_report PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(siglab_report PUBLIC siglab_db PRIVATE siglab_sdk nlohmann_json::nlohmann_json)
+target_link_libraries(siglab_report PUBLIC siglab_db nlohmann_json::nlohmann_json PRIVATE siglab_sdk)

@@ -1,4 +1,5 @@
-// --format csv: one file per table, RFC 4180 quoting, full-precision numbers.
+// --format csv: one file per table, RFC 4180 quoting, full-precision numbers; and --figures, one
+// SVG file per plot, named the same safe way.
 #include "report/report.hpp"
 
 #include <cctype>
@@ -28,6 +29,20 @@ std::string file_stem(const std::string& id) {
 }
 
 }  // namespace
+
+std::vector<std::string> write_figures(const Report& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> written;
+  for (const auto& f : r.figures) {
+    // Group labels hold spaces, '+' and parentheses: the file stem keeps letters, digits, _ - . only.
+    const std::string path = (std::filesystem::path(dir) / (file_stem(f.id) + ".svg")).string();
+    std::ofstream out(path, std::ios::binary);
+    out << f.svg;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+    written.push_back(path);
+  }
+  return written;
+}
 
 std::vector<std::string> write_csv(const Report& r, const std::string& dir) {
   std::filesystem::create_directories(dir);

@@ -34,18 +34,24 @@ std::optional<int64_t> opt_int(const Stmt& s, int i) {
 }
 double real_or_nan(const Stmt& s, int i) { return s.column_is_null(i) ? kNaN : s.column_double(i); }
 
-// The AVM flag (kAvmOptions) as 1/0, -1 when the config does not say (no generator, or no such option).
-int avm_flag(const std::string& config_json) {
-  const auto j = nlohmann::json::parse(config_json, nullptr, false);
-  if (j.is_discarded()) return -1;
-  for (const auto& option : kAvmOptions) {
+// An on/off option of the config as 1/0: the first of `options` (JSON pointers) it holds; -1 when it
+// holds none (no generator, or no such option).
+int config_flag(const nlohmann::json& config, const std::vector<std::string>& options) {
+  if (config.is_discarded()) return -1;
+  for (const auto& option : options) {
     const auto ptr = nlohmann::json::json_pointer(option);
-    if (!j.contains(ptr)) continue;
-    const auto& v = j.at(ptr);
+    if (!config.contains(ptr)) continue;
+    const auto& v = config.at(ptr);
     if (v.is_boolean()) return v.get<bool>() ? 1 : 0;
     if (v.is_number()) return v.get<double>() != 0.0 ? 1 : 0;
   }
   return -1;
+}
+
+std::string config_text(const nlohmann::json& config, const char* pointer) {
+  const auto ptr = nlohmann::json::json_pointer(pointer);
+  if (config.is_discarded() || !config.contains(ptr) || !config.at(ptr).is_string()) return "";
+  return config.at(ptr).get<std::string>();
 }
 
 // A read transaction, so that every query sees the same snapshot while runs keep writing.
@@ -67,7 +73,7 @@ class ReadSnapshot {
 
 void load_runs(const db::Database& db, ReportData& d) {
   auto s = prepare(db, R"(
-    SELECT rs.run_id, rs.experiment, rs.algorithm, rs.env, rs.generator, rs.switch_mode, rs.seed,
+    SELECT rs.run_id, COALESCE(r.run_key, ''), rs.experiment, rs.algorithm, rs.env, rs.generator, rs.switch_mode, rs.seed,
            rs.status, rs.stored_status, rs.heartbeat_age_s, COALESCE(rs.failure_reason, ''),
            rs.env_steps, rs.total_timesteps, r.config_json, es.switch_timestep, es.switch_env_steps,
            st.threshold, st.reached, st.env_steps
@@ -79,25 +85,29 @@ void load_runs(const db::Database& db, ReportData& d) {
   while (s.step()) {
     RunRecord r;
     r.run_id = s.column_int64(0);
-    r.group.experiment = s.column_text(1);
-    r.group.algorithm = s.column_text(2);
-    r.env = s.column_text(3);
-    r.group.generator = s.column_text(4);
-    r.group.switch_mode = s.column_text(5);
-    r.seed = s.column_int64(6);
-    r.status = s.column_text(7);
-    r.stored_status = s.column_text(8);
-    r.heartbeat_age_s = s.column_double(9);
-    r.failure_reason = s.column_text(10);
-    r.env_steps = s.column_int64(11);
-    r.total_timesteps = s.column_int64(12);
-    r.config_json = s.column_text(13);
-    r.switch_timestep = opt_int(s, 14);
-    r.switch_env_steps = opt_int(s, 15);
-    r.threshold = s.column_double(16);
-    r.reached = s.column_int64(17) != 0;
-    r.steps_to_threshold = opt_int(s, 18);
-    r.group.avm = avm_flag(r.config_json);
+    r.run_key = s.column_text(1);
+    r.group.experiment = s.column_text(2);
+    r.group.algorithm = s.column_text(3);
+    r.env = s.column_text(4);
+    r.group.generator = s.column_text(5);
+    r.group.switch_mode = s.column_text(6);
+    r.seed = s.column_int64(7);
+    r.status = s.column_text(8);
+    r.stored_status = s.column_text(9);
+    r.heartbeat_age_s = s.column_double(10);
+    r.failure_reason = s.column_text(11);
+    r.env_steps = s.column_int64(12);
+    r.total_timesteps = s.column_int64(13);
+    r.config_json = s.column_text(14);
+    r.switch_timestep = opt_int(s, 15);
+    r.switch_env_steps = opt_int(s, 16);
+    r.threshold = s.column_double(17);
+    r.reached = s.column_int64(18) != 0;
+    r.steps_to_threshold = opt_int(s, 19);
+    const auto config = nlohmann::json::parse(r.config_json, nullptr, false);
+    r.group.avm = config_flag(config, kAvmOptions);
+    r.group.mcac = config_flag(config, {"/algorithm/config/mcac"});
+    r.group.rim = config_text(config, "/generator/config/rim");
     experiments.insert(r.group.experiment);
     d.runs.push_back(std::move(r));
   }
@@ -134,6 +144,28 @@ void load_scalars(const db::Database& db, ReportData& d) {
           d.scalars[run][k.name] = std::move(it->second);
           break;
         }
+}
+
+void load_platforms(const db::Database& db, ReportData& d) {
+  auto s = prepare(db, std::string("SELECT t.run_id, t.payload FROM events t ") + kRunFilter +
+                           " AND t.kind = 'platform' ORDER BY t.run_id, t.event_id",
+                   d.experiment);
+  std::map<int64_t, RunRecord*> by_id;
+  for (auto& r : d.runs) by_id[r.run_id] = &r;
+  while (s.step()) {
+    const auto it = by_id.find(s.column_int64(0));
+    const auto j = nlohmann::json::parse(s.column_text(1), nullptr, false);
+    if (it == by_id.end() || !j.is_object()) continue;
+    Platform p;
+    p.cpu = j.value("cpu", "");
+    p.compiler = j.value("compiler", "");
+    p.build_type = j.value("build_type", "");
+    p.flags = j.value("flags", "");
+    p.march_native = j.value("march_native", "");
+    p.native = j.value("native", false);
+    auto& list = it->second->platforms;
+    if (list.empty() || !(list.back() == p)) list.push_back(std::move(p));
+  }
 }
 
 void load_timings(const db::Database& db, ReportData& d) {
@@ -189,19 +221,23 @@ void load_switch_ablation(const db::Database& db, ReportData& d) {
 bool GroupKey::operator<(const GroupKey& o) const {
   auto key = [](const GroupKey& g) {
     const int rank = g.switch_mode == "never" ? 0 : g.switch_mode == "fixed" ? 1 : 2;
-    return std::make_tuple(std::string_view(g.experiment), std::string_view(g.algorithm), g.generator != "none",
-                           std::string_view(g.generator), rank, std::string_view(g.switch_mode), -g.avm);
+    // SIG's default RIM first; other variants after it, by name.
+    const bool other_rim = !g.rim.empty() && g.rim != "levels";
+    return std::make_tuple(std::string_view(g.experiment), std::string_view(g.algorithm), g.mcac, g.generator != "none",
+                           std::string_view(g.generator), rank, std::string_view(g.switch_mode), -g.avm, other_rim,
+                           std::string_view(g.rim));
   };
   return key(*this) < key(o);
 }
 
 std::string GroupKey::label(bool with_experiment) const {
-  std::string s = algorithm;
+  std::string s = algorithm + (mcac == 1 ? "+mcac" : "");
   std::string detail;
   if (generator != "none") {
     s += " + " + generator;
     detail = switch_mode == "never" ? "no switch" : switch_mode;
     if (avm == 0) detail += ", w/o AVM";
+    if (!rim.empty() && rim != "levels") detail += ", RIM " + rim;
   } else if (switch_mode != "never") {
     detail = switch_mode + " switch, less interact";
   }
@@ -217,6 +253,7 @@ ReportData load(const db::Database& db, const std::optional<std::string>& experi
   load_runs(db, d);
   load_evals(db, d);
   load_scalars(db, d);
+  load_platforms(db, d);
   load_timings(db, d);
   load_reduction(db, d);
   load_switch_ablation(db, d);

@@ -17,16 +17,30 @@ namespace siglab::report {
 struct GroupKey {
   std::string experiment, algorithm, generator, switch_mode;
   int avm = -1;  // the AVM flag (kAvmOptions): 1 on, 0 off, -1 not in the config
-  // The order of legends and rows: per algorithm the baseline first (no generator, then never,
-  // fixed, adaptive switch), with AVM before without.
+  // The algorithm's MCAC option (algorithm.config.mcac): SAC and SAC + MCAC ("SM") share the
+  // plugin name and are told apart here. 1 on, 0 off, -1 not in the config.
+  int mcac = -1;
+  std::string rim;  // SIG's reward model (generator.config.rim: levels, l1); "" when not in the config
+  // The order of legends and rows: per algorithm (without MCAC first) the baseline first (no
+  // generator, then never, fixed, adaptive switch), with AVM before without, RIM levels before l1.
   bool operator<(const GroupKey& o) const;
   bool operator==(const GroupKey&) const = default;
-  // "sac + sig (adaptive)", "sac + sig (adaptive, w/o AVM)", "random (fixed switch)".
+  // "sac + sig (adaptive)", "sac+mcac + sig (adaptive, w/o AVM)", "sac + sig (adaptive, RIM l1)",
+  // "random (fixed switch)". RIM is named only when it is not SIG's default (levels).
   std::string label(bool with_experiment) const;
+};
+
+// Where a run ran, from its `platform` events (the host writes one at the start and one at every
+// resume): the CPU and build of each part. Empty for runs recorded before the event existed.
+struct Platform {
+  std::string cpu, compiler, build_type, flags, march_native;
+  bool native = false;
+  bool operator==(const Platform&) const = default;
 };
 
 struct RunRecord {
   int64_t run_id = 0;
+  std::string run_key;          // the sweep cell's key; "" for a run outside a sweep
   GroupKey group;
   std::string env;
   int64_t seed = 0;
@@ -40,6 +54,7 @@ struct RunRecord {
   double threshold = 0;                        // the env's success threshold
   bool reached = false;                        // v_steps_to_threshold.reached
   std::optional<int64_t> steps_to_threshold;   // env_steps at the first eval round that reached it
+  std::vector<Platform> platforms;             // one per start or resume, in order; distinct entries kept
 
   bool finished() const { return stored_status == "finished"; }
 };

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <set>
 
 namespace siglab::report {
@@ -20,6 +21,14 @@ RunsByGroup runs_by_group(const ReportData& d, const std::string& env, bool fini
 }
 
 std::string label(const ReportData& d, const GroupKey& g) { return g.label(d.experiments.size() > 1); }
+
+std::optional<double> final_eval(const ReportData& d, const RunRecord& r, bool success) {
+  const auto it = d.evals.find(r.run_id);
+  if (it == d.evals.end() || it->second.empty()) return std::nullopt;
+  const double v = success ? it->second.back().success_rate : it->second.back().mean_return;
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
 
 std::optional<double> mean_switch_timestep(const std::vector<const RunRecord*>& runs) {
   double sum = 0;

@@ -4,6 +4,11 @@
 
 namespace siglab::report {
 
+std::string figure(Report& r, const Plot& p, int width, int height, const std::string& name) {
+  r.figures.push_back({name, p.svg(width, height)});
+  return r.figures.back().svg;
+}
+
 Report build_report(const ReportData& d, const Options& o) {
   Report r;
   add_curves_section(d, o, r);
@@ -11,6 +16,7 @@ Report build_report(const ReportData& d, const Options& o) {
   add_interaction_section(d, o, r);
   add_aggregate_section(d, o, r);
   add_runs_section(d, o, r);
+  add_cells_section(d, o, r);
   return r;
 }
 

@@ -29,10 +29,7 @@ Scores final_scores(const ReportData& d, bool success) {
   Scores s;
   for (const auto& r : d.runs) {
     if (!r.finished()) continue;
-    const auto it = d.evals.find(r.run_id);
-    if (it == d.evals.end() || it->second.empty()) continue;
-    const double v = success ? it->second.back().success_rate : it->second.back().mean_return;
-    if (std::isfinite(v)) s[r.group][r.env].push_back(v);
+    if (const auto v = final_eval(d, r, success)) s[r.group][r.env].push_back(*v);
   }
   return s;
 }
@@ -88,7 +85,7 @@ void add_score(const ReportData& d, const Options& o, const Score& score, Scores
     profile.lines.push_back(std::move(l));
   }
   tables_html += html_table(t);
-  plots_html += profile.svg();
+  plots_html += figure(r, profile, 600, 340, profile.id);
   r.tables.push_back(std::move(t));
 }
 

@@ -98,9 +98,8 @@ void add_curves_section(const ReportData& d, const Options& o, Report& r) {
       append_curve_rows(csv, env, name, "mean_return", m);
       append_curve_rows(csv, env, name, "env_steps", k);
     }
-    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + success.svg(kWidth, kHeight) +
-                ret.svg(kWidth, kHeight) +
-                steps.svg(kWidth, kHeight) +
+    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" + figure(r, success, kWidth, kHeight, "success-" + env) +
+                figure(r, ret, kWidth, kHeight, "return-" + env) + figure(r, steps, kWidth, kHeight, "steps-" + env) +
                 "</div>\n";
   }
   if (plot == 0) sec.body += "<p class=\"empty\">No finished run has evaluation episodes.</p>\n";

@@ -25,20 +25,34 @@ Table table2(const ReportData& d, const std::string& experiment) {
           {"algorithm"}, {}};
   for (const auto& e : env_list) t.columns.push_back(e);
 
-  // algorithm -> env -> k0, and treatment group (in legend order) -> env -> row.
-  std::map<std::string, std::map<std::string, std::optional<double>>> k0;
+  // (algorithm, MCAC option) -> env -> k0, and treatment group (in legend order) -> env -> row.
+  // SAC and SAC + MCAC ("SM") are separate baselines, as the view keeps them.
+  std::map<std::pair<std::string, int>, std::map<std::string, std::optional<double>>> k0;
   std::map<GroupKey, std::map<std::string, const ReductionRow*>> treated;
   for (const auto& row : d.reduction) {
     if (row.experiment != experiment) continue;
-    k0[row.algorithm][row.env] = row.k0;
-    treated[{experiment, row.algorithm, row.generator, row.switch_mode, row.avm}][row.env] = &row;
+    k0[{row.algorithm, row.mcac}][row.env] = row.k0;
+    GroupKey g;
+    g.experiment = experiment;
+    g.algorithm = row.algorithm;
+    g.generator = row.generator;
+    g.switch_mode = row.switch_mode;
+    g.avm = row.avm;
+    g.mcac = row.mcac;
+    treated[g][row.env] = &row;
   }
-  for (const auto& [algorithm, by_env] : k0) {
-    std::vector<Cell> base{Cell::str(algorithm)};
+  for (const auto& [base_key, by_env] : k0) {
+    GroupKey base_group;
+    base_group.experiment = experiment;
+    base_group.algorithm = base_key.first;
+    base_group.generator = "none";
+    base_group.switch_mode = "never";
+    base_group.mcac = base_key.second;
+    std::vector<Cell> base{Cell::str(base_group.label(false))};
     for (const auto& e : env_list) base.push_back(by_env.count(e) ? Cell::opt(by_env.at(e)) : Cell::missing());
     t.rows.push_back(std::move(base));
     for (const auto& [g, rows] : treated) {
-      if (g.algorithm != algorithm) continue;
+      if (g.algorithm != base_key.first || g.mcac != base_key.second) continue;
       std::vector<Cell> k1{Cell::str(g.label(false))}, delta{Cell::str("delta")};
       for (const auto& e : env_list) {
         const auto it = rows.find(e);

@@ -58,8 +58,8 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r) {
       append_curve_rows(csv, env, name, "L_ssg", l);
       append_curve_rows(csv, env, name, "mu_t", mu);
       append_curve_rows(csv, env, name, "sigma_t", sd);
-      sec.body += "<h3>" + escape(env) + " / " + escape(name) + "</h3>\n<div class=\"figs\">\n" + loss.svg() +
-                  sigma.svg() + "</div>\n";
+      sec.body += "<h3>" + escape(env) + " / " + escape(name) + "</h3>\n<div class=\"figs\">\n" + figure(r, loss, 600, 340, "lssg-" + env + "-" + name) +
+                  figure(r, sigma, 600, 340, "sigma-" + env + "-" + name) + "</div>\n";
     }
   }
   if (plot == 0) {

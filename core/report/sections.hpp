@@ -4,6 +4,7 @@
 
 #include "report/curves.hpp"
 #include "report/report.hpp"
+#include "report/svg.hpp"
 
 namespace siglab::report {
 
@@ -12,6 +13,11 @@ void add_losses_section(const ReportData& d, const Options& o, Report& r);      
 void add_interaction_section(const ReportData& d, const Options& o, Report& r);  // 3. table 2, ablations
 void add_aggregate_section(const ReportData& d, const Options& o, Report& r);    // 4. IQM, profiles
 void add_runs_section(const ReportData& d, const Options& o, Report& r);         // 5. runs, configs, time
+void add_cells_section(const ReportData& d, const Options& o, Report& r);        // 6. per cell and per run
+
+// The plot's SVG, also kept in r.figures for --figures as <name>.svg ("success-lift"; plot ids are
+// numbered for the page and would not say what a file shows).
+std::string figure(Report& r, const Plot& p, int width, int height, const std::string& name);
 
 // How --smooth was applied, for the captions ("none" or the weight and rule).
 std::string smoothing_text(const Options& o);

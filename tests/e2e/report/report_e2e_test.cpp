@@ -135,3 +135,36 @@ TEST_CASE("siglab report refuses a missing database and an unknown experiment", 
   r = run_siglab({"report", "--db", db, "--smooth", "1.5"});
   CHECK(r.exit_code == 2);
 }
+
+TEST_CASE("siglab report --format md --paper --figures: Markdown tables with the paper's numbers, SVG files",
+          "[e2e]") {
+  TempDir dir("report-md");
+  const std::string db = dir.file("one.db");
+  REQUIRE(run_siglab({"run", write_config(dir, kShortRun), "--db", db, "--quiet"}).exit_code == 0);
+  const std::string paper = kSource + "/experiments/paper/table2.paper.json";
+  Result r = run_siglab({"report", "--db", db, "--format", "md", "--paper", paper, "--tables", "cells", "run_results",
+                         "--figures", dir.file("figs"), "--out", dir.file("t.md")});
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = read_file(dir.file("t.md"));
+  CHECK_THAT(md, Catch::StartsWith("### Every treatment and task"));
+  CHECK_THAT(md, Catch::Contains("| group | task | runs | reached |"));
+  CHECK_THAT(md, Catch::Contains("SIG paper's table 2"));  // the paper file's source, in the caption
+  CHECK_THAT(md, Catch::Contains("### Every run: its cell, result, and the CPU and build it ran on"));
+  CHECK(count(md, "### ") == 2);  // only the two tables asked for
+  // The run's own platform event, in its row.
+  const std::string cpu = query_one(db, "SELECT json_extract(payload, '$.cpu') FROM events WHERE kind = 'platform'");
+  CHECK_THAT(md, Catch::Contains(cpu));
+  CHECK(std::filesystem::exists(dir.file("figs/success-pendulum.svg")));
+  CHECK_THAT(read_file(dir.file("figs/success-pendulum.svg")), Catch::StartsWith("<svg"));
+
+  // A paper file with a mistake is named with its key; an unknown table id is named.
+  write_file(dir.file("bad.json"), R"({"source": "x", "rows": [{"label": "A", "algorithm": "sac", "mcac": "no"}]})");
+  r = run_siglab({"report", "--db", db, "--format", "md", "--paper", dir.file("bad.json"), "--out", dir.file("b.md")});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("bad.json: rows[0].mcac: must be true or false"));
+  r = run_siglab({"report", "--db", db, "--format", "md", "--tables", "nope", "--out", dir.file("c.md")});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--tables: no table 'nope'"));
+  CHECK(!std::filesystem::exists(dir.file("c.md")));
+}

@@ -15,6 +15,8 @@ struct SyntheticRun {
   std::string experiment = "syn", algorithm = "sac", env = "lift", generator = "none", switch_mode = "never";
   int64_t seed = 1;
   int avm = -1;                      // generator.config.avm: -1 = no generator
+  int mcac = -1;                     // algorithm.config.mcac: -1 = not in the config
+  std::string rim{};                 // generator.config.rim: "" = not in the config
   std::vector<double> success{};     // eval rounds at t = 100, 200, ...; 4 episodes each
   int64_t final_env_steps = 500;
   std::optional<int64_t> switch_at{};  // timestep of the 'switch' event
@@ -37,10 +39,12 @@ inline int64_t write_run(db::Database& db, const SyntheticRun& s) {
       s.generator == "none" ? "null"
                             : R"({"name":")" + s.generator + R"(","config":{"eps":0.7,"tau":0.1,")" +
                                   (s.plugin_names ? "use_avm" : "avm") + "\":" +
-                                  (s.avm == 0 ? "false" : "true") + "}}";
+                                  (s.avm == 0 ? "false" : "true") +
+                                  (s.rim.empty() ? std::string() : R"(,"rim":")" + s.rim + "\"") + "}}";
+  const std::string mcac = s.mcac < 0 ? std::string() : std::string(R"(,"mcac":)") + (s.mcac ? "true" : "false");
   info.config_json = R"({"experiment":")" + s.experiment + R"(","seed":)" + std::to_string(s.seed) +
                      R"(,"env":{"name":")" + s.env + R"("},"algorithm":{"name":")" + s.algorithm +
-                     R"(","config":{"lr":0.001}},"generator":)" + generator +
+                     R"(","config":{"lr":0.001)" + mcac + R"(}},"generator":)" + generator +
                      R"(,"trainer":{"total_timesteps":500,"schedule":{"mode":")" + s.switch_mode + R"("}}})";
   info.plugins_json = "[]";
   info.total_timesteps = 500;
