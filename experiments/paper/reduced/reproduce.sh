@@ -1,0 +1,63 @@
+#!/bin/bash
+# Issue 16's write-up, regenerated from nothing: runs both reduced sweeps (a rerun skips finished
+# cells and resumes the others from their checkpoints), merges every cell into one database, and
+# writes from it the report (HTML), its figures (SVG), the per-cell table (Markdown) and the
+# per-run CSV. Prints the CPU time it took.
+#
+#   experiments/paper/reduced/reproduce.sh [--no-run] [WORK_DIR]
+#
+# WORK_DIR (default reduced-work) holds the per-cell files and the merged reduced.db. --no-run
+# writes the write-up from the cells finished so far without running any (a partial table says how
+# many cells it has). Environment: SIGLAB (the siglab executable; default build/bin/siglab),
+# SIGLAB_JOBS (workers, default 2), SIGLAB_WRITEUP (where the write-up goes; default the
+# repository: docs/reduced/, docs/images/reduced/, experiments/paper/reduced/runs.csv).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
+run_sweeps=1
+if [[ "${1:-}" == "--no-run" ]]; then run_sweeps=0; shift; fi
+work=${1:-reduced-work}
+siglab=${SIGLAB:-$root/build/bin/siglab}
+jobs=${SIGLAB_JOBS:-2}
+out=${SIGLAB_WRITEUP:-$root}
+sweeps=("$root/experiments/paper/reduced/table2.sweep.json" "$root/experiments/paper/reduced/ablations.sweep.json")
+[[ -x "$siglab" ]] || { echo "reproduce.sh: $siglab: not built (bash scripts/build.sh) or not executable" >&2; exit 2; }
+mkdir -p "$work/cells"
+db="$work/reduced.db"
+
+if (( run_sweeps )); then
+  for sweep in "${sweeps[@]}"; do
+    "$siglab" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
+  done
+fi
+# One database from every cell file there is (finished or not: the report counts finished runs
+# only, and says how many runs it holds). Rebuilt each time, so it is exactly the cells' sum.
+rm -f "$db" "$db-wal" "$db-shm"
+shopt -s nullglob
+cells=("$work"/cells/cells/*.db)
+(( ${#cells[@]} > 0 )) || { echo "reproduce.sh: no cell files in $work/cells/cells yet" >&2; exit 1; }
+"$siglab" merge "$db" "${cells[@]}"
+
+mkdir -p "$out/docs/reduced" "$out/docs/images/reduced" "$out/experiments/paper/reduced"
+rm -f "$out/docs/reduced/report.html" "$out/docs/reduced/cells.md" "$out/docs/images/reduced/"*.svg
+paper=(--experiment reduced --paper "$root/experiments/paper/table2.paper.json")
+"$siglab" report --db "$db" "${paper[@]}" --out "$out/docs/reduced/report.html" --figures "$out/docs/images/reduced"
+"$siglab" report --db "$db" "${paper[@]}" --format md --tables cells --out "$out/docs/reduced/cells.md"
+"$siglab" report --db "$db" "${paper[@]}" --format csv --out "$work/csv" > /dev/null
+cp "$work/csv/run_results.csv" "$out/experiments/paper/reduced/runs.csv"
+total=$(for s in "${sweeps[@]}"; do "$siglab" sweep expand "$s"; done | wc -l)
+finished=$("$siglab" query --db "$db" --csv \
+  "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'reduced' AND r.status = 'finished'" | tail -1)
+echo "reproduce.sh: $finished of $total cells finished -> $out/docs/reduced/, $out/experiments/paper/reduced/runs.csv"
+# `times`, second line: user and system CPU of every child process this script waited for. Run in
+# this shell (a subshell's counts start at zero), through a file.
+times > "$work/.times"
+read -r user sys < <(tail -1 "$work/.times")
+awk -v u="$user" -v s="$sys" 'function sec(t, m) { split(t, m, "m"); return m[1] * 60 + m[2] }
+  BEGIN { printf "reproduce.sh: this invocation took %.2f CPU h (user %.0f s + system %.0f s, every process it ran)\n",
+          (sec(u) + sec(s)) / 3600, sec(u), sec(s) }'
+# The cells' own time, also from earlier invocations (each run is one thread: its wall time is its
+# CPU time when the machine was not oversubscribed).
+hours=$("$siglab" query --db "$db" --csv \
+  "SELECT printf('%.2f', COALESCE(sum(seconds), 0) / 3600) FROM timings t JOIN runs r USING (run_id) WHERE r.status = 'finished'" | tail -1)
+echo "reproduce.sh: the finished runs took $hours h in their timed phases (env, generator, update, eval), in this and earlier invocations"
