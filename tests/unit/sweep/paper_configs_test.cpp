@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 
 using namespace siglab;
@@ -87,6 +88,27 @@ void check_sig_cell(const nlohmann::json& config, const std::string& where) {
   CHECK(config.at("trainer").at("schedule").at("f_less").get<double>() == Approx(t.f_less));
 }
 }  // namespace
+
+TEST_CASE("every cell of the reduced-scale sweeps runs 64/64 networks, whichever algorithm it names",
+          "[sweep][paper]") {
+  int cells = 0;
+  for (const char* file : {"reduced/table2.sweep.json", "reduced/ablations.sweep.json"}) {
+    std::set<std::string> algorithms;
+    for (const auto& cell : sweep::expand_file(kPaper + file)) {
+      INFO(file << " cell " << sweep::describe(cell));
+      const auto& a = cell.config.at("algorithm");
+      algorithms.insert(a.at("name").get<std::string>());
+      CHECK(a.at("config").value("hidden", nlohmann::json()) == nlohmann::json::array({64, 64}));
+      const auto& g = cell.config.value("generator", nlohmann::json());
+      if (g.is_object()) CHECK(g.at("config").value("hidden", nlohmann::json()) == nlohmann::json::array({64, 64}));
+      ++cells;
+    }
+    // table2's GQE cells are what the check is for: a cell naming another plugin than the base's
+    // starts from that plugin's own config.
+    if (std::string(file) == "reduced/table2.sweep.json") CHECK(algorithms.count("gqe") == 1);
+  }
+  CHECK(cells == 54 + 33);
+}
 
 TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its task", "[sweep][paper][sig]") {
   int sweeps = 0, sig_cells = 0, less_cells = 0;
