@@ -54,7 +54,7 @@ echo "reproduce.sh: $finished of $total cells finished -> $out/docs/reduced/, $o
 times > "$work/.times"
 read -r user sys < <(tail -1 "$work/.times")
 awk -v u="$user" -v s="$sys" 'function sec(t, m) { split(t, m, "m"); return m[1] * 60 + m[2] }
-  BEGIN { printf "reproduce.sh: this invocation took %.2f CPU h (user %.0f s + system %.0f s, every process it ran)\n",
+  BEGIN { printf "reproduce.sh: this invocation took %.2f CPU h (user %.1f s + system %.1f s, every process it ran)\n",
           (sec(u) + sec(s)) / 3600, sec(u), sec(s) }'
 # The cells' own time, also from earlier invocations (each run is one thread: its wall time is its
 # CPU time when the machine was not oversubscribed).
