@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace siglab::sweep {
@@ -196,7 +197,47 @@ std::vector<json> read_rules(const json& sweep, const std::vector<Axis>& axes, c
 
 }  // namespace
 
-std::vector<Cell> expand(const json& sweep, const std::string& base_dir, const std::string& origin) {
+namespace {
+
+// The base's component settings that did not reach cells naming another component: a cell that
+// names another algorithm (or generator) than the base's starts from that plugin's own config.
+// Said per component and key, so that a sweep meant to run one network size everywhere does not
+// run another one in silence (issue 16's GQE cells ran 256/256 that way).
+std::vector<std::string> lost_base_settings(const json& base, const std::vector<Cell>& cells) {
+  std::vector<std::string> notes;
+  for (const char* role : {"algorithm", "generator"}) {
+    const auto b = base.find(role);
+    if (b == base.end() || !b->is_object() || !b->contains("config") || !(*b)["config"].is_object()) continue;
+    const std::string base_name = b->value("name", "");
+    // cell component name -> (cells, base keys whose value it did not get)
+    std::map<std::string, std::pair<size_t, std::set<std::string>>> lost;
+    for (const auto& cell : cells) {
+      const auto c = cell.config.find(role);
+      if (c == cell.config.end() || !c->is_object() || c->value("name", "") == base_name) continue;
+      const json& config = c->contains("config") ? (*c)["config"] : json::object();
+      std::set<std::string> keys;
+      for (const auto& [k, v] : (*b)["config"].items())
+        if (!config.contains(k) || config[k] != v) keys.insert(k);
+      if (keys.empty()) continue;
+      auto& entry = lost[c->value("name", "")];
+      ++entry.first;
+      entry.second.insert(keys.begin(), keys.end());
+    }
+    for (const auto& [name, entry] : lost) {
+      std::string keys;
+      for (const auto& k : entry.second) keys += (keys.empty() ? "" : ", ") + std::string(role) + ".config." + k;
+      notes.push_back(std::to_string(entry.first) + " cell(s) name " + role + " '" + name + "', not the base's '" +
+                      base_name + "': they start from " + name + "'s own config, so the base's settings (" + keys +
+                      ") do not reach them. If meant for every " + role + ", set them with a rule or an axis.");
+    }
+  }
+  return notes;
+}
+
+}  // namespace
+
+std::vector<Cell> expand(const json& sweep, const std::string& base_dir, const std::string& origin,
+                         std::vector<std::string>* notes) {
   if (!sweep.is_object()) throw ConfigError(origin + ": a sweep file is a JSON object");
   for (const auto& [k, v] : sweep.items())
     if (kTopLevel.count(k) == 0)
@@ -248,12 +289,14 @@ std::vector<Cell> expand(const json& sweep, const std::string& base_dir, const s
       at[a] = 0;
     }
   }
+  if (notes)
+    for (auto& n : lost_base_settings(base, cells)) notes->push_back(origin + ": " + std::move(n));
   return cells;
 }
 
-std::vector<Cell> expand_file(const std::string& path) {
+std::vector<Cell> expand_file(const std::string& path, std::vector<std::string>* notes) {
   const json sweep = run::load_json_file(path);
-  return expand(sweep, std::filesystem::path(path).parent_path().string(), path);
+  return expand(sweep, std::filesystem::path(path).parent_path().string(), path, notes);
 }
 
 std::string describe(const Cell& cell) {

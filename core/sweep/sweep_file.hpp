@@ -42,11 +42,13 @@ struct Cell {
 
 // Expands a parsed sweep file; base_dir resolves a relative "base" path. Throws run::ConfigError
 // naming the sweep (`origin`) and, for a cell the host's schema refuses, the cell's axis values.
+// With `notes`, appends what the user may not expect but is not an error: the base's algorithm or
+// generator settings that cells naming another component did not get.
 std::vector<Cell> expand(const nlohmann::json& sweep, const std::string& base_dir,
-                         const std::string& origin);
+                         const std::string& origin, std::vector<std::string>* notes = nullptr);
 
 // Reads and expands a sweep file.
-std::vector<Cell> expand_file(const std::string& path);
+std::vector<Cell> expand_file(const std::string& path, std::vector<std::string>* notes = nullptr);
 
 // "algorithm=sac task=lift seed=1": a cell for people (progress lines, failure lists).
 std::string describe(const Cell& cell);

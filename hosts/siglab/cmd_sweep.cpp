@@ -3,6 +3,7 @@
 // `slurm` (cmd_sweep_slurm.cpp) writes a job array that runs it on a cluster.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "sweep_expand.hpp"
 
 #include "sweep/manifest.hpp"
 #include "sweep_estimate.hpp"
@@ -46,7 +47,7 @@ Command add_sweep_expand(CLI::App& sweep) {
   cmd->add_option("--plugin-dir", o->plugin_dirs, "With --estimate: also load plugins from here (repeatable)");
   return {cmd, [o] {
             try {
-              const auto cells = sweep::expand_file(o->sweep_file);
+              const auto cells = expand_sweep(o->sweep_file);
               if (!o->out.empty()) {
                 refuse_overwrite("--out", o->out, {o->sweep_file});
                 sweep::write_manifest(o->out, cells);

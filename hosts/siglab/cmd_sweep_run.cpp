@@ -2,6 +2,7 @@
 // --db-dir, progress on a terminal, a summary of what failed and why; --merge gathers the files.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "sweep_expand.hpp"
 
 #include "sweep/cost_estimate.hpp"
 #include "sweep/local_runner.hpp"
@@ -62,7 +63,7 @@ int run_sweep(const Options& o) {
   sweep::LocalOptions lo;
   try {
     if (o.jobs < 1) throw std::invalid_argument("--jobs must be at least 1");
-    cells = sweep::expand_file(o.sweep_file);
+    cells = expand_sweep(o.sweep_file);
     lo.db_dir = o.db_dir.empty() ? fs::path(o.sweep_file).stem().string() + "-results" : o.db_dir;
     fs::create_directories(lo.db_dir);
     lo.manifest = (fs::path(lo.db_dir) / "manifest.jsonl").string();

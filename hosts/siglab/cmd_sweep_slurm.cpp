@@ -4,6 +4,7 @@
 // again after a partial run resubmits only what is missing.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "sweep_expand.hpp"
 
 #include "sweep/local_runner.hpp"
 #include "sweep/manifest.hpp"
@@ -27,7 +28,7 @@ struct Options {
 
 int write_slurm(Options o) {
   try {
-    const auto cells = sweep::expand_file(o.sweep_file);
+    const auto cells = expand_sweep(o.sweep_file);
     auto& so = o.slurm;
     so.out_dir = fs::absolute(so.out_dir).lexically_normal().string();
     so.siglab = self_executable();

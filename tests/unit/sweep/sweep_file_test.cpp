@@ -47,6 +47,24 @@ TEST_CASE("components: the base's config is kept only for the component it belon
   CHECK(cells[1].overrides == std::vector<std::string>{R"(algorithm={"name":"sac"})"});
 }
 
+TEST_CASE("components: the base's settings that cells naming another component lose are noted, per key",
+          "[sweep]") {
+  const json sweep = {{"base", kBase}, {"axes", {{"algorithm", {"random", "sac", "td3"}}, {"seed", {1, 2}}}}};
+  std::vector<std::string> notes;
+  expand(sweep, ".", "t.sweep.json", &notes);
+  REQUIRE(notes.size() == 2);  // one per component named, each counting its cells
+  CHECK(notes[0] == "t.sweep.json: 2 cell(s) name algorithm 'sac', not the base's 'random': they start from sac's "
+                    "own config, so the base's settings (algorithm.config.k) do not reach them. If meant for every algorithm, "
+                    "set them with a rule or an axis.");
+  CHECK(notes[1].find("2 cell(s) name algorithm 'td3'") != std::string::npos);
+  // A rule that sets the key for every algorithm: nothing is lost, nothing is said.
+  json with_rule = sweep;
+  with_rule["rules"] = json::array({{{"when", {{"algorithm", {"sac", "td3"}}}}, {"set", {{"algorithm.config.k", 1}}}}});
+  notes.clear();
+  expand(with_rule, ".", "t.sweep.json", &notes);
+  CHECK(notes.empty());
+}
+
 TEST_CASE("generator none, switch modes, AVM and dotted keys", "[sweep]") {
   const auto cells = grid({{"generator", {"none", "sig"}},
                            {"switch", {"never", json{{"mode", "fixed"}, {"switch_at", 70}}}},
