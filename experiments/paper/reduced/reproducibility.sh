@@ -54,4 +54,10 @@ for cell in "${cells[@]}"; do
     echo "  the same executable, glibc dispatch without AVX2/FMA/AVX-512 vs plain: $(compare "$work/$name-$n-plain.db.rows" "$work/$name-$n-masked.db.rows")"
   done
 done
+# libm alone: which functions' bits depend on the dispatch (compiled for the plain x86-64 target).
+cc -O2 -o "$work/libm_dispatch" "$root/experiments/paper/reduced/libm_dispatch.c" -lm
+"$work/libm_dispatch" > "$work/libm.plain"
+GLIBC_TUNABLES="$masked" "$work/libm_dispatch" > "$work/libm.masked"
+echo "libm, hash of 2M results per function, masked vs plain: $(join <(sort "$work/libm.plain") <(sort "$work/libm.masked") |
+  awk '{ printf "%s %s; ", $1, ($2 == $3 ? "same" : "DIFFERS") }')"
 echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-) (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '), model $(grep -m1 '^model' /proc/cpuinfo | cut -d: -f2 | tr -d ' '))"
