@@ -9,6 +9,8 @@
 # WORK_DIR (default reduced-work) holds the per-cell files and the merged reduced.db. --no-run
 # writes the write-up from the cells finished so far without running any (a partial table says how
 # many cells it has). Environment: SIGLAB (the siglab executable; default build/bin/siglab),
+# SIGLAB_RUN (the one that runs the cells, default SIGLAB: a sweep spread over sessions keeps one
+# frozen build, so that a rebuild changes neither its numbers nor its checkpoints' validity),
 # SIGLAB_JOBS (workers, default 2), SIGLAB_WRITEUP (where the write-up goes; default the
 # repository: docs/reduced/, docs/images/reduced/, experiments/paper/reduced/runs.csv).
 set -euo pipefail
@@ -18,16 +20,19 @@ run_sweeps=1
 if [[ "${1:-}" == "--no-run" ]]; then run_sweeps=0; shift; fi
 work=${1:-reduced-work}
 siglab=${SIGLAB:-$root/build/bin/siglab}
+siglab_run=${SIGLAB_RUN:-$siglab}
 jobs=${SIGLAB_JOBS:-2}
 out=${SIGLAB_WRITEUP:-$root}
 sweeps=("$root/experiments/paper/reduced/table2.sweep.json" "$root/experiments/paper/reduced/ablations.sweep.json")
-[[ -x "$siglab" ]] || { echo "reproduce.sh: $siglab: not built (bash scripts/build.sh) or not executable" >&2; exit 2; }
+for exe in "$siglab" "$siglab_run"; do
+  [[ -x "$exe" ]] || { echo "reproduce.sh: $exe: not built (bash scripts/build.sh) or not executable" >&2; exit 2; }
+done
 mkdir -p "$work/cells"
 db="$work/reduced.db"
 
 if (( run_sweeps )); then
   for sweep in "${sweeps[@]}"; do
-    "$siglab" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
+    "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
   done
 fi
 # One database from every cell file there is (finished or not: the report counts finished runs
