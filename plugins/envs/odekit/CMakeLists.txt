@@ -26,3 +26,16 @@ set_target_properties(siglab_odekit PROPERTIES
 # instantiates the same templates.
 target_compile_options(siglab_odekit PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
+
+# siglab_add_ode_task(<name>): the ODE task in plugins/envs/<name>: its class (<name>.cpp) as the
+# static library siglab_<name>_core, which tests use through the SDK's C table, and the plugin
+# module siglab_<name> around it (plugin.cpp). A macro, not a function: the portable
+# floating-point flags are a property of the calling folder.
+macro(siglab_add_ode_task name)
+  siglab_portable_floating_point()  # CPU-independent trajectories (root CMakeLists.txt)
+  add_library(siglab_${name}_core STATIC ${name}.cpp)
+  target_include_directories(siglab_${name}_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(siglab_${name}_core PUBLIC siglab_odekit)
+  set_target_properties(siglab_${name}_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  siglab_add_plugin(siglab_${name} SOURCES plugin.cpp LINK siglab_${name}_core)
+endmacro()
