@@ -3,7 +3,7 @@ if(NOT (TARGET siglab_sig_core AND TARGET siglab_sac_core))
   return()
 endif()
 add_executable(siglab_sig_bench sig_bench.cpp)
-target_link_libraries(siglab_sig_bench PRIVATE siglab_sig_core siglab_sac_core)
+target_link_libraries(siglab_sig_bench PRIVATE siglab_sig_core siglab_sac_core siglab_rl)
 
 # siglab_rim_bench: RIM l1 vs levels (class weightings, confidences) on a synthetic sparse task.
 add_executable(siglab_rim_bench rim_bench.cpp)

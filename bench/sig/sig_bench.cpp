@@ -16,6 +16,7 @@
 #include "sac.hpp"
 #include "ssg.hpp"
 
+#include <siglab/rl/replay_buffer.hpp>
 #include <siglab/sdk/callbacks.hpp>
 
 #include <algorithm>
@@ -34,30 +35,14 @@ namespace {
 int kObs = 42, kAct = 7;
 constexpr uint32_t kBatch = 256;
 
-struct Data {
-  std::vector<float> obs, act, rew, next, mask;
-  siglab_batch batch() const {
-    siglab_batch b{};
-    b.struct_size = sizeof b;
-    b.n = kBatch;
-    b.seq_len = 1;
-    b.obs_dim = kObs;
-    b.act_dim = kAct;
-    b.obs = obs.data();
-    b.act = act.data();
-    b.reward = rew.data();
-    b.next_obs = next.data();
-    b.mask = mask.data();
-    return b;
-  }
-};
-
-Data synthetic(sdk::Rng& rng) {
-  Data d;
-  for (uint32_t i = 0; i < kBatch * kObs; ++i) d.obs.push_back(float(rng.normal()));
-  for (uint32_t i = 0; i < kBatch * kAct; ++i) d.act.push_back(float(rng.uniform(-1, 1)));
-  for (uint32_t i = 0; i < kBatch; ++i) d.rew.push_back(rng.uniform() < 0.1 ? 0.0f : -1.0f);
-  for (uint32_t i = 0; i < kBatch * kObs; ++i) d.next.push_back(d.obs[i] + 0.05f * float(rng.normal()));
+// kBatch synthetic transitions at the task's dimensions, every step non-terminal.
+rl::BatchStorage synthetic(sdk::Rng& rng) {
+  rl::BatchStorage d;
+  d.resize(kBatch, 1, uint32_t(kObs), uint32_t(kAct));
+  for (float& x : d.obs) x = float(rng.normal());
+  for (float& x : d.act) x = float(rng.uniform(-1, 1));
+  for (float& x : d.reward) x = rng.uniform() < 0.1 ? 0.0f : -1.0f;
+  for (size_t i = 0; i < d.next_obs.size(); ++i) d.next_obs[i] = d.obs[i] + 0.05f * float(rng.normal());
   d.mask.assign(kBatch, 1.0f);
   return d;
 }
@@ -106,8 +91,8 @@ int main(int argc, char** argv) {
   if (navigation) kObs = kAct = 2;
   const uint32_t h_env = navigation ? 100 : 50;
   sdk::Rng rng(1);
-  const Data data = synthetic(rng);
-  const siglab_batch batch = data.batch();
+  const rl::BatchStorage data = synthetic(rng);
+  const siglab_batch batch = data.view();
 
   algorithms::Sac sac(algorithms::SacConfig::defaults(), kObs, kAct, 2);
   sdk::Rng init(3);

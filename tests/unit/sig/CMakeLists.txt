@@ -2,7 +2,7 @@
 siglab_add_test(siglab_sig_test
   SOURCES ssg_test.cpp reward_filter_test.cpp reward_model_test.cpp sii_test.cpp imagination_test.cpp sig_test.cpp
           ssg_golden_test.cpp
-  LINK siglab_sig_core
+  LINK siglab_sig_core siglab_rl  # rl: the golden test's batch is an rl::BatchStorage
   LABELS unit)
 
 # SIM learning real dynamics: loads the env plugins (dlopen), a few seconds per task.

@@ -6,6 +6,7 @@
 
 #include "ssg.hpp"
 
+#include <siglab/rl/replay_buffer.hpp>
 #include <siglab/sdk/random.hpp>
 
 #include <catch2/catch.hpp>
@@ -16,29 +17,17 @@ namespace {
 
 constexpr int kObs = 4, kAct = 2, kN = 64, kUpdates = 5;
 
-struct Transitions {
-  std::vector<float> obs, act, rew, next;
-  Transitions() {
-    sdk::Rng rng(17);
-    for (int i = 0; i < kN * kObs; ++i) obs.push_back(float(rng.normal(0.2, 1.5)));
-    for (int i = 0; i < kN * kAct; ++i) act.push_back(float(rng.uniform(-0.9, 0.9)));
-    for (int i = 0; i < kN; ++i) rew.push_back(rng.uniform() < 0.3 ? 0.0f : -1.0f);
-    for (int i = 0; i < kN * kObs; ++i) next.push_back(obs[size_t(i)] + float(rng.normal(0.0, 0.1)));
-  }
-  siglab_batch view() const {
-    siglab_batch b{};
-    b.struct_size = sizeof b;
-    b.n = kN;
-    b.seq_len = 1;
-    b.obs_dim = kObs;
-    b.act_dim = kAct;
-    b.obs = obs.data();
-    b.act = act.data();
-    b.reward = rew.data();
-    b.next_obs = next.data();
-    return b;
-  }
-};
+// The fixed synthetic batch (SSG reads its obs, act, reward and next_obs).
+rl::BatchStorage transitions() {
+  rl::BatchStorage t;
+  t.resize(kN, 1, kObs, kAct);
+  sdk::Rng rng(17);
+  for (float& x : t.obs) x = float(rng.normal(0.2, 1.5));
+  for (float& x : t.act) x = float(rng.uniform(-0.9, 0.9));
+  for (float& x : t.reward) x = rng.uniform() < 0.3 ? 0.0f : -1.0f;
+  for (size_t i = 0; i < t.next_obs.size(); ++i) t.next_obs[i] = t.obs[i] + float(rng.normal(0.0, 0.1));
+  return t;
+}
 
 std::vector<std::pair<std::string, double>> run(sig::RimKind rim) {
   sig::SsgOptions o;
@@ -47,7 +36,7 @@ std::vector<std::pair<std::string, double>> run(sig::RimKind rim) {
   o.reward_levels = {-1.0f, 0.0f};
   sdk::Rng rng(3);
   sig::Ssg ssg(o, kObs, kAct, rng);
-  const Transitions t;
+  const rl::BatchStorage t = transitions();
   double l_s = 0, l_a = 0, l_r = 0, objective = 0;
   for (int k = 0; k < kUpdates; ++k) {
     const sig::SsgLosses L = ssg.update(t.view());
@@ -58,7 +47,7 @@ std::vector<std::pair<std::string, double>> run(sig::RimKind rim) {
   }
   std::vector<float> next(4 * kObs), reward(4 * size_t(ssg.reward_outputs()));
   ssg.predict_next(t.obs.data(), t.act.data(), 4, next.data());
-  ssg.predict_reward(t.next.data(), 4, reward.data());
+  ssg.predict_reward(t.next_obs.data(), 4, reward.data());
   double next_sum = 0, reward_sum = 0;
   for (float v : next) next_sum += v;
   for (size_t i = 0; i < reward.size(); ++i) reward_sum += double(i % 3 + 1) * reward[i];
