@@ -11,11 +11,20 @@ namespace siglab::test {
 
 using Rows = std::vector<std::vector<std::string>>;
 
-inline Rows query(const std::string& db_path, const std::string& sql) {
+// `setup`, when given, runs first on the same connection (statements without results, such as
+// the TEMP views of a script whose last statement is `sql`).
+inline Rows query(const std::string& db_path, const std::string& sql, const std::string& setup = "") {
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     sqlite3_close(db);
     throw std::runtime_error(db_path + ": cannot open");
+  }
+  char* error = nullptr;
+  if (!setup.empty() && sqlite3_exec(db, setup.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string message = error ? error : "";
+    sqlite3_free(error);
+    sqlite3_close(db);
+    throw std::runtime_error(db_path + ": " + message + " in the setup of: " + sql);
   }
   sqlite3_stmt* stmt = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK) {

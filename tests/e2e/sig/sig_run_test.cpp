@@ -26,30 +26,6 @@ const char* kSigRun = R"({
               "log_every": 250, "schedule": {"mode": "adaptive", "f_less": 0.015625}}
 })";
 
-// Runs `setup` (statements without results, e.g. TEMP views) and then the query `sql`.
-Rows query_script(const std::string& db_path, const std::string& setup, const std::string& sql) {
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK);
-  char* error = nullptr;
-  const int rc = sqlite3_exec(db, setup.c_str(), nullptr, nullptr, &error);
-  INFO((error ? error : ""));
-  sqlite3_free(error);
-  REQUIRE(rc == SQLITE_OK);
-  sqlite3_stmt* stmt = nullptr;
-  REQUIRE(sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK);
-  Rows rows;
-  while (sqlite3_step(stmt) == SQLITE_ROW) {
-    auto& row = rows.emplace_back();
-    for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
-      const auto* text = sqlite3_column_text(stmt, c);
-      row.emplace_back(text ? reinterpret_cast<const char*>(text) : "NULL");
-    }
-  }
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return rows;
-}
-
 }  // namespace
 
 TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less, and the database gives kappa_1", "[e2e][sig]") {
@@ -95,8 +71,8 @@ TEST_CASE("SAC + SIG on Navigation switches, then interacts at f_less, and the d
   CHECK(std::stod(query_one(db, "SELECT max(value) FROM scalars WHERE key = 'batch/imagined_fraction'")) > 0);
 
   // experiments/sql/table2.sql computes the same kappa_1 from T_sig and the config's f_less.
-  const Rows table2 = query_script(db, read_file(kSource + "/experiments/sql/variants.sql"),
-                                   read_file(kSource + "/experiments/sql/table2.sql"));
+  const Rows table2 = query(db, read_file(kSource + "/experiments/sql/table2.sql"),
+                           read_file(kSource + "/experiments/sql/variants.sql"));
   REQUIRE(table2.size() == 1);
   // experiment, env, variant, succeeded, t_task, t_sig, no_switch, kappa_formula, env_steps, ...
   CHECK(table2[0][2] == "sac + sig");
