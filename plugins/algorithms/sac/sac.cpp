@@ -15,7 +15,6 @@ namespace siglab::algorithms {
 
 using nn::ConstMatMap;
 using nn::MatMap;
-using sdk::Error;
 
 namespace {
 constexpr auto kSacSchema = join_literals(R"json({
@@ -63,8 +62,7 @@ Sac::Sac(const sdk::Context& ctx)
           static_cast<int>(ctx.env_spec().act_dim), ctx.seed(), ctx.host()) {}
 
 Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host)
-    : config_(config), obs_dim_(obs_dim), act_dim_(act_dim), host_(host), rng_(seed) {
-  if (obs_dim <= 0 || act_dim <= 0) throw Error(SIGLAB_E_INVALID_ARGUMENT, "sac: obs_dim and act_dim must be > 0");
+    : ActorCriticBase(config, obs_dim, act_dim, seed, host, name) {
   target_entropy_ = config.target_entropy.value_or(-static_cast<float>(act_dim));
   actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, 2 * act_dim, nn::Activation::relu, nn::Activation::identity});
   actor_.init(config.actor_init, rng_);
@@ -76,8 +74,6 @@ Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const
   alpha_ = config.alpha;
 }
 
-sdk::AlgorithmInfo Sac::info() const { return actor_critic_info(config_, 1); }
-
 void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
   const int cols = static_cast<int>(n);
   const ConstMatMap head = actor_.forward(act_ws_, nn::batch_view(obs, obs_dim_, cols));
@@ -88,10 +84,6 @@ void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
     act_head_.sample(head, rng_);
     out = act_head_.action();
   }
-}
-
-void Sac::check_batch(const siglab_batch& b) const {
-  check_actor_critic_batch(b, obs_dim_, act_dim_, info().seq_len, config_.mcac, name_of());
 }
 
 ConstMatMap Sac::first_steps(const float* rows, int dim, const siglab_batch& b) {
@@ -162,14 +154,13 @@ void Sac::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /
 
   const CriticLoss c = critic_loss(b);
   const double penalty = critic_penalty(b);
-  if (!std::isfinite(c.loss) || !std::isfinite(penalty))
-    throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": critic loss diverged (NaN/Inf)");
+  require_finite_loss(c.loss, "critic");
+  require_finite_loss(penalty, "critic");
   critics_.step(config_.critic_grad_clip);
 
   const ActorLoss a = actor_loss(b);
-  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
-  if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
-  actor_opt_.step(actor_.params(), actor_.grads());
+  require_finite_loss(a.loss, "actor");
+  step_actor();
 
   double alpha_loss = 0.0;
   if (config_.auto_alpha) {

@@ -12,15 +12,11 @@
 //   5. targets <- (1 - tau) targets + tau critics, every target_update_interval updates
 #pragma once
 
-#include <siglab/nn/adam.hpp>
-#include <siglab/nn/matrix.hpp>
-#include <siglab/nn/mlp.hpp>
-#include <siglab/nn/tanh_gaussian.hpp>
-#include <siglab/nn/twin_critic.hpp>
+#include "actor_critic_base.hpp"
 
-#include <siglab/sdk/components.hpp>
+#include <siglab/nn/tanh_gaussian.hpp>
+
 #include <siglab/sdk/config.hpp>
-#include <siglab/sdk/random.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -59,7 +55,7 @@ struct SacConfig {
 
 // Not final: GQE (another critic target) and CQL (a critic penalty) are SAC with one step changed,
 // through the two virtual steps below.
-class Sac : public sdk::Algorithm {
+class Sac : public ActorCriticBase<SacConfig> {
  public:
   static constexpr const char* name = "sac";
   static constexpr const char* version = "1.0.0";
@@ -71,14 +67,12 @@ class Sac : public sdk::Algorithm {
   explicit Sac(const sdk::Context& ctx);
   Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host = nullptr);
 
-  sdk::AlgorithmInfo info() const override;
   void act(const float* obs, uint32_t n, bool deterministic, float* act) override;
   void update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep) override;
   std::vector<uint8_t> save_state() const override;
   void load_state(std::span<const uint8_t> bytes) override;
 
   // The steps of update(), public for tests and the benchmark.
-  struct CriticLoss { double loss; double q_mean; };
   struct ActorLoss { double loss; double log_pi_mean; };
   // Step 1: fills target() (1 x n).
   virtual void compute_target(const siglab_batch& batch);
@@ -91,18 +85,10 @@ class Sac : public sdk::Algorithm {
   // (act_dim x n) noise, or nullptr to draw it.
   ActorLoss actor_loss(const siglab_batch& batch, const nn::ConstMatMap* eps = nullptr);
 
-  nn::ConstMatMap target() const { return y_.map(); }
-  nn::Mlp& actor() { return actor_; }
-  nn::QFunction& critic(int i) { return critics_.critic(i); }
-  nn::QFunction& target_critic(int i) { return critics_.target(i); }
   float alpha() const { return alpha_; }
-  const SacConfig& config() const { return config_; }
-  int64_t updates() const { return updates_; }
 
  protected:
-  // The plugin's name for messages ("sac", "gqe", "cql").
-  virtual const char* name_of() const { return name; }
-  void check_batch(const siglab_batch& b) const;
+  const char* name_of() const override { return name; }
   // The first step of every sample of b (dim x n): b's rows themselves when seq_len is 1.
   static nn::ConstMatMap first_steps(const float* rows, int dim, const siglab_batch& b);
   // Samples a ~ pi(obs) into head (actions and log-probabilities), with the given workspace.
@@ -111,24 +97,14 @@ class Sac : public sdk::Algorithm {
   // column of next_obs: the soft value every SAC-based target bootstraps from.
   void soft_values(nn::ConstMatMap next_obs);
 
-  SacConfig config_;
-  int obs_dim_, act_dim_;
-  sdk::Host host_;
-  sdk::Rng rng_;
   float target_entropy_;
-
-  nn::Mlp actor_;
-  nn::TwinCritic critics_;
-  nn::Adam actor_opt_;
   std::vector<float> log_alpha_, log_alpha_grad_;  // (1) with auto_alpha
   nn::Adam alpha_opt_;
   float alpha_;
-  int64_t updates_ = 0;
 
-  // Workspaces, sized on first use and reused by every update (no allocation in steady state).
-  nn::MlpWorkspace actor_ws_, act_ws_;
+  // Workspaces, as the base's: sized on first use, reused by every update.
   nn::TanhGaussian head_, act_head_;
-  nn::Tensor next_value_, y_, d_logp_, d_head_;
+  nn::Tensor next_value_, d_logp_, d_head_;
 };
 
 }  // namespace siglab::algorithms

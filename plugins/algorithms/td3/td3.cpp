@@ -14,7 +14,6 @@ namespace siglab::algorithms {
 
 using nn::ConstMatMap;
 using nn::MatMap;
-using sdk::Error;
 
 namespace {
 constexpr auto kTd3Schema = join_literals(R"json({
@@ -58,16 +57,13 @@ Td3::Td3(const sdk::Context& ctx)
           static_cast<int>(ctx.env_spec().act_dim), ctx.seed(), ctx.host()) {}
 
 Td3::Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host)
-    : config_(config), obs_dim_(obs_dim), act_dim_(act_dim), host_(host), rng_(seed) {
-  if (obs_dim <= 0 || act_dim <= 0) throw Error(SIGLAB_E_INVALID_ARGUMENT, "td3: obs_dim and act_dim must be > 0");
+    : ActorCriticBase(config, obs_dim, act_dim, seed, host, name) {
   actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, act_dim, nn::Activation::relu, nn::Activation::tanh});
   actor_.init(config.init, rng_);
   target_actor_ = actor_;
   critics_ = nn::TwinCritic(obs_dim, act_dim, config.hidden, config.init, config.critic_lr, rng_);
   actor_opt_ = nn::Adam(actor_.params().size(), nn::AdamOptions{config.actor_lr});
 }
-
-sdk::AlgorithmInfo Td3::info() const { return actor_critic_info(config_, 1); }
 
 void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
   const int cols = static_cast<int>(n);
@@ -78,10 +74,6 @@ void Td3::act(const float* obs, uint32_t n, bool deterministic, float* act) {
     for (int j = 0; j < cols; ++j)
       for (int i = 0; i < act_dim_; ++i)
         out(i, j) = clampf(out(i, j) + config_.exploration_noise * rng_.normal(), -1.0, 1.0);
-}
-
-void Td3::check_batch(const siglab_batch& b) const {
-  check_actor_critic_batch(b, obs_dim_, act_dim_, 1, config_.mcac, name_of());
 }
 
 void Td3::compute_target(const siglab_batch& b) {
@@ -128,7 +120,7 @@ void Td3::update(const siglab_batch& b, const siglab_batch* demos, int64_t /*tim
   check_batch(b);
   compute_target(b);
   const CriticLoss c = critic_loss(b);
-  if (!std::isfinite(c.loss)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": critic loss diverged (NaN/Inf)");
+  require_finite_loss(c.loss, "critic");
   critics_.step(config_.critic_grad_clip);
   ++updates_;
 
@@ -137,9 +129,8 @@ void Td3::update(const siglab_batch& b, const siglab_batch* demos, int64_t /*tim
     // C++ leaves the evaluation order of the operands of + unspecified.
     double la = actor_loss(b);
     la += actor_penalty(demos);
-    if (!std::isfinite(la)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
-    if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
-    actor_opt_.step(actor_.params(), actor_.grads());
+    require_finite_loss(la, "actor");
+    step_actor();
     nn::soft_update(target_actor_.params(), actor_.params(), config_.tau);
     critics_.soft_update(config_.tau);
     last_actor_loss_ = la;

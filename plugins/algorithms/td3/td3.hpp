@@ -10,14 +10,9 @@
 //      gradients), then actor and critic targets move by tau
 #pragma once
 
-#include <siglab/nn/adam.hpp>
-#include <siglab/nn/matrix.hpp>
-#include <siglab/nn/mlp.hpp>
-#include <siglab/nn/twin_critic.hpp>
+#include "actor_critic_base.hpp"
 
-#include <siglab/sdk/components.hpp>
 #include <siglab/sdk/config.hpp>
-#include <siglab/sdk/random.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -50,7 +45,7 @@ struct Td3Config {
 };
 
 // Not final: OEFD is TD3 with a behaviour-cloning term on the actor (the virtual step below).
-class Td3 : public sdk::Algorithm {
+class Td3 : public ActorCriticBase<Td3Config> {
  public:
   static constexpr const char* name = "td3";
   static constexpr const char* version = "1.0.0";
@@ -62,14 +57,12 @@ class Td3 : public sdk::Algorithm {
   explicit Td3(const sdk::Context& ctx);
   Td3(const Td3Config& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host = nullptr);
 
-  sdk::AlgorithmInfo info() const override;
   void act(const float* obs, uint32_t n, bool deterministic, float* act) override;
   void update(const siglab_batch& batch, const siglab_batch* demos, int64_t timestep) override;
   std::vector<uint8_t> save_state() const override;
   void load_state(std::span<const uint8_t> bytes) override;
 
   // The steps of update(), public for tests and the benchmark.
-  struct CriticLoss { double loss; double q_mean; };
   void compute_target(const siglab_batch& batch);
   CriticLoss critic_loss(const siglab_batch& batch);
   // The actor loss -mean Q1(s, pi(s)) and the actor's gradients (overwritten).
@@ -78,34 +71,18 @@ class Td3 : public sdk::Algorithm {
   // (0 and nothing added for TD3). demos: the host's demo batch, or nullptr.
   virtual double actor_penalty(const siglab_batch* demos);
 
-  nn::ConstMatMap target() const { return y_.map(); }
   // The smoothed target actions a' (act_dim x n) of the last compute_target.
   nn::ConstMatMap next_action() const { return next_action_.map(); }
-  nn::Mlp& actor() { return actor_; }
   nn::Mlp& target_actor() { return target_actor_; }
-  nn::QFunction& critic(int i) { return critics_.critic(i); }
-  nn::QFunction& target_critic(int i) { return critics_.target(i); }
-  const Td3Config& config() const { return config_; }
-  int64_t updates() const { return updates_; }
 
  protected:
-  // The plugin's name for messages ("td3", "oefd").
-  virtual const char* name_of() const { return name; }
-  void check_batch(const siglab_batch& b) const;
+  const char* name_of() const override { return name; }
 
-  Td3Config config_;
-  int obs_dim_, act_dim_;
-  sdk::Host host_;
-  sdk::Rng rng_;
-
-  nn::Mlp actor_, target_actor_;
-  nn::TwinCritic critics_;
-  nn::Adam actor_opt_;
-  int64_t updates_ = 0;
+  nn::Mlp target_actor_;
   double last_actor_loss_ = 0.0;
 
-  nn::MlpWorkspace actor_ws_, target_actor_ws_, act_ws_;
-  nn::Tensor next_action_, y_;
+  nn::MlpWorkspace target_actor_ws_;
+  nn::Tensor next_action_;
 };
 
 }  // namespace siglab::algorithms
