@@ -4,6 +4,8 @@
 #include "door.hpp"
 #include "lift.hpp"
 
+#include "spec_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 using siglab::envs::Door;
 using siglab::envs::Lift;
 using siglab::test::CEnv;
+using siglab::test::check_task_spec;
 
 namespace {
 template <class T>
@@ -26,20 +29,8 @@ TEMPLATE_TEST_CASE("arm task spec: obs 42 / 46, act 7 in [-1, 1], horizon 50, re
                    Door) {
   CEnv env(api<TestType>());
   REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == kObsDim<TestType>);
-  CHECK(s.act_dim == 7);
-  CHECK(s.horizon == 50);
-  for (uint32_t i = 0; i < 7; ++i) {
-    CHECK(s.act_low[i] == -1.0f);
-    CHECK(s.act_high[i] == 1.0f);
-  }
-  REQUIRE(s.reward_level_count == 2);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(s.has_demonstrator == 1);
-  CHECK(s.control_dt == Approx(0.05));
+  check_task_spec(env.spec(), {kObsDim<TestType>, 7, 50, {-1, 0}, {0, 1}, {0, 1}});
+  CHECK(env.spec().control_dt == Approx(0.05));
 }
 
 TEMPLATE_TEST_CASE("arm task: a bad config is refused", "[arm][errors]", Lift, Door) {

@@ -1,12 +1,15 @@
 #include "env_harness.hpp"
 #include "extraction.hpp"
 
+#include "spec_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 using siglab::envs::Extraction;
 using siglab::test::CEnv;
+using siglab::test::check_task_spec;
 
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Extraction>(); }
@@ -20,20 +23,8 @@ siglab::sdk::Context default_context() {
 TEST_CASE("extraction spec", "[ode][extraction]") {
   CEnv env(api());
   REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == 27);
-  CHECK(s.act_dim == 4);
-  CHECK(s.horizon == 50);
-  for (uint32_t i = 0; i < 4; ++i) {
-    CHECK(s.act_low[i] == -1.0f);
-    CHECK(s.act_high[i] == 1.0f);
-  }
-  REQUIRE(s.reward_level_count == 2);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 2) == std::vector<float>{-1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 2) == std::vector<uint8_t>{0, 1});
-  CHECK(s.has_demonstrator == 1);
-  CHECK(s.control_dt == Approx(0.1));
+  check_task_spec(env.spec(), {27, 4, 50, {-1, 0}, {0, 1}, {0, 1}});
+  CHECK(env.spec().control_dt == Approx(0.1));
 }
 
 TEST_CASE("extraction reset: gripper at its start, three upright blocks in a row, red in the middle",

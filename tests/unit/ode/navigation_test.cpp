@@ -1,6 +1,8 @@
 #include "env_harness.hpp"
 #include "navigation.hpp"
 
+#include "spec_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 
 using siglab::envs::Navigation;
 using siglab::test::CEnv;
+using siglab::test::check_task_spec;
 
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Navigation>(); }
@@ -41,19 +44,7 @@ void edge_hugging_act(const Navigation& nav, double edge, float act[2]) {
 TEST_CASE("navigation spec", "[ode][navigation]") {
   CEnv env(api());
   REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == 2);
-  CHECK(s.act_dim == 2);
-  CHECK(s.horizon == 100);
-  for (uint32_t i = 0; i < 2; ++i) {
-    CHECK(s.act_low[i] == -1.0f);
-    CHECK(s.act_high[i] == 1.0f);
-  }
-  REQUIRE(s.reward_level_count == 3);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 3) == std::vector<float>{-100, -1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 3) == std::vector<uint8_t>{1, 0, 1});
-  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 3) == std::vector<uint8_t>{0, 0, 1});
-  CHECK(s.has_demonstrator == 1);
+  check_task_spec(env.spec(), {2, 2, 100, {-100, -1, 0}, {1, 0, 1}, {0, 0, 1}});
 }
 
 TEST_CASE("navigation starts near (20, 75) and observes the scaled position", "[ode][navigation]") {

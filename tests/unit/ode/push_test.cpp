@@ -1,12 +1,15 @@
 #include "env_harness.hpp"
 #include "push.hpp"
 
+#include "spec_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 using siglab::envs::Push;
 using siglab::test::CEnv;
+using siglab::test::check_task_spec;
 
 namespace {
 const siglab_env_api* api() { return siglab::sdk::detail::env_table<Push>(); }
@@ -21,19 +24,7 @@ double distance_xy(const odekit::Vec3& a, const odekit::Vec3& b) { return std::h
 TEST_CASE("push spec", "[ode][push]") {
   CEnv env(api());
   REQUIRE(env.ok());
-  const siglab_env_spec& s = env.spec();
-  CHECK(s.obs_dim == 27);
-  CHECK(s.act_dim == 2);
-  CHECK(s.horizon == 150);
-  for (uint32_t i = 0; i < 2; ++i) {
-    CHECK(s.act_low[i] == -1.0f);
-    CHECK(s.act_high[i] == 1.0f);
-  }
-  REQUIRE(s.reward_level_count == 4);
-  CHECK(std::vector<float>(s.reward_levels, s.reward_levels + 4) == std::vector<float>{-3, -2, -1, 0});
-  CHECK(std::vector<uint8_t>(s.level_terminal, s.level_terminal + 4) == std::vector<uint8_t>{0, 0, 0, 1});
-  CHECK(std::vector<uint8_t>(s.level_success, s.level_success + 4) == std::vector<uint8_t>{0, 0, 0, 1});
-  CHECK(s.has_demonstrator == 1);
+  check_task_spec(env.spec(), {27, 2, 150, {-3, -2, -1, 0}, {0, 0, 0, 1}, {0, 0, 0, 1}});
 }
 
 TEST_CASE("push reset is deterministic and settled: blocks apart, upright, at rest", "[ode][push]") {
