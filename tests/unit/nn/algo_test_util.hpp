@@ -1,4 +1,5 @@
-// A synthetic replay batch for the SAC/TD3 tests: random transitions with the ABI's layout.
+// Helpers of the SAC/TD3 tests: a synthetic replay batch (random transitions with the ABI's
+// layout) and small configs.
 #pragma once
 
 #include <siglab/abi/batch.h>
@@ -38,5 +39,15 @@ struct FakeBatch : rl::BatchStorage {
   }
   void refresh() { view = BatchStorage::view(); }
 };
+
+// A SAC- or TD3-style config's defaults with 32x32 networks and batches of 16, so an update
+// takes microseconds.
+template <class Config>
+Config small_config() {
+  Config c = Config::defaults();
+  c.hidden = {32, 32};
+  c.batch_size = 16;
+  return c;
+}
 
 }  // namespace siglab::test

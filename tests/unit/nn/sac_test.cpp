@@ -18,12 +18,7 @@ using algorithms::SacConfig;
 
 namespace {
 
-SacConfig small_config() {
-  SacConfig c = SacConfig::defaults();
-  c.hidden = {32, 32};
-  c.batch_size = 16;
-  return c;
-}
+SacConfig small_config() { return test::small_config<SacConfig>(); }
 
 }  // namespace
 

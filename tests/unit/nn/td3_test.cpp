@@ -17,12 +17,7 @@ using algorithms::Td3;
 using algorithms::Td3Config;
 
 namespace {
-Td3Config small_config() {
-  Td3Config c = Td3Config::defaults();
-  c.hidden = {32, 32};
-  c.batch_size = 16;
-  return c;
-}
+Td3Config small_config() { return test::small_config<Td3Config>(); }
 std::vector<float> copy(std::span<const float> s) { return {s.begin(), s.end()}; }
 }  // namespace
 
