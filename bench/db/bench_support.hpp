@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 namespace siglab::db::bench {
 

@@ -7,7 +7,7 @@
 // is a real Trainer run of the same config into a scratch database, timed after its first updates.
 //
 //   siglab_checkpoint_bench [timesteps timed=300] [repeats=3]
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "plugin/registry.hpp"
 #include <siglab/rl/replay_buffer.hpp>
 #include "run/checkpoint.hpp"

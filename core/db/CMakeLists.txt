@@ -34,6 +34,7 @@ add_library(siglab_db STATIC
   sqlite_stmt.cpp
   ${SIGLAB_DB_SQL_SOURCES})
 add_library(siglab::db ALIAS siglab_db)
-target_include_directories(siglab_db PUBLIC ${PROJECT_SOURCE_DIR}/core)
+# Its own include root only: <siglab/db/xxx.hpp>. Not installed: no plugin links the host's store.
+target_include_directories(siglab_db PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(siglab_db PUBLIC SQLite::SQLite3 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(siglab_db PUBLIC cxx_std_20)

@@ -1,5 +1,5 @@
 // Database: open a file with siglab's connection settings and bring its schema up to date.
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 #include <sqlite3.h>
 
@@ -7,8 +7,8 @@
 #include <thread>
 #include <utility>
 
-#include "db/migrations.hpp"
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/migrations.hpp>
+#include <siglab/db/sqlite_stmt.hpp>
 
 namespace siglab::db {
 

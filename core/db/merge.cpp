@@ -1,14 +1,14 @@
 // merge_file: ATTACH one source at a time (SQLite attaches at most 10 by default), copy its new
 // runs through a temporary id map, DETACH. Ids are remapped because every file numbers its runs,
 // experiments and metric keys from 1; run_uuid is the only key that means the same in two files.
-#include "db/merge.hpp"
+#include <siglab/db/merge.hpp>
 
 #include <sqlite3.h>
 
 #include <filesystem>
 #include <set>
 
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/sqlite_stmt.hpp>
 
 namespace siglab::db {
 

@@ -1,4 +1,4 @@
-#include "db/migrations.hpp"
+#include <siglab/db/migrations.hpp>
 
 #include <array>
 

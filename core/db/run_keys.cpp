@@ -1,10 +1,10 @@
-#include "db/run_keys.hpp"
+#include <siglab/db/run_keys.hpp>
 
 #include <sqlite3.h>
 
 #include <chrono>
 
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/sqlite_stmt.hpp>
 
 namespace siglab::db {
 

@@ -5,8 +5,8 @@
 
 #include <chrono>
 
-#include "db/experiment_db.hpp"
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/db/sqlite_stmt.hpp>
 
 namespace siglab::db {
 

@@ -15,8 +15,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "db/experiment_db.hpp"
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/db/sqlite_stmt.hpp>
 
 namespace siglab::db {
 

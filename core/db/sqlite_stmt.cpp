@@ -1,4 +1,4 @@
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/sqlite_stmt.hpp>
 
 #include <sqlite3.h>
 

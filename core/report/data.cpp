@@ -1,6 +1,6 @@
 #include "report/data.hpp"
 
-#include "db/sqlite_stmt.hpp"
+#include <siglab/db/sqlite_stmt.hpp>
 
 #include <nlohmann/json.hpp>
 

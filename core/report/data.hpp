@@ -3,7 +3,7 @@
 // scalars, timings). Columns are selected by name, so views that gain columns still read.
 #pragma once
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 #include <cstdint>
 #include <map>

@@ -8,7 +8,7 @@
 // SHA-256 (64 hex characters) of everything before it. The body is the trainer's (trainer.cpp).
 #pragma once
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "run/run_config.hpp"
 
 #include <nlohmann/json.hpp>

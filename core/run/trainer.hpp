@@ -2,7 +2,7 @@
 // interaction schedule and evaluation; it writes every row through the run's RunWriter.
 #pragma once
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "run/checkpoint.hpp"
 #include "plugin/instances.hpp"
 #include "run/metrics.hpp"

@@ -1,7 +1,7 @@
 #include "sweep/local_runner.hpp"
 
-#include "db/experiment_db.hpp"
-#include "db/run_keys.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/db/run_keys.hpp>
 
 #include <fcntl.h>
 #include <sys/prctl.h>

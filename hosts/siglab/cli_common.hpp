@@ -1,7 +1,7 @@
 // What the siglab subcommands share: exit codes, plugin discovery, build facts.
 #pragma once
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "plugin/instances.hpp"
 #include "plugin/registry.hpp"
 

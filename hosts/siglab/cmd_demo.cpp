@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "platform_info.hpp"
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "run/demonstrations.hpp"
 #include "run/run_config.hpp"
 

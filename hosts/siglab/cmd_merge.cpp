@@ -4,7 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "db/merge.hpp"
+#include <siglab/db/merge.hpp>
 
 #include <cstdio>
 #include <filesystem>

@@ -2,7 +2,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "report/report.hpp"
 
 #include <filesystem>

@@ -10,7 +10,7 @@
 #include "progress.hpp"
 #include "run_signals.hpp"
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 #include "plugin/sha256.hpp"
 #include "run/checkpoint.hpp"
 #include "run/session.hpp"

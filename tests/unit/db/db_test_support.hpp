@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 namespace siglab::db::test {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "db/migrations.hpp"
+#include <siglab/db/migrations.hpp>
 #include "db_test_support.hpp"
 
 using namespace siglab::db;

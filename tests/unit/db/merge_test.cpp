@@ -2,9 +2,9 @@
 // source, and a clean integrity_check / foreign_key_check afterwards.
 #include <catch2/catch.hpp>
 
-#include "db/merge.hpp"
-#include "db/migrations.hpp"
-#include "db/run_keys.hpp"
+#include <siglab/db/merge.hpp>
+#include <siglab/db/migrations.hpp>
+#include <siglab/db/run_keys.hpp>
 #include "db_test_support.hpp"
 
 using namespace siglab::db;

@@ -2,7 +2,7 @@
 // RunWriter the trainer uses, so the views compute everything the report shows.
 #pragma once
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 #include <cmath>
 #include <optional>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 namespace siglab::db {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 namespace siglab::db {
 

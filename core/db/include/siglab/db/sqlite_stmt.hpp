@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "db/experiment_db.hpp"
+#include <siglab/db/experiment_db.hpp>
 
 struct sqlite3_stmt;
 
