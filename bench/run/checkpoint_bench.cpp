@@ -8,7 +8,7 @@
 //
 //   siglab_checkpoint_bench [timesteps timed=300] [repeats=3]
 #include <siglab/db/experiment_db.hpp>
-#include "plugin/registry.hpp"
+#include <siglab/plugin/registry.hpp>
 #include <siglab/rl/replay_buffer.hpp>
 #include "run/checkpoint.hpp"
 #include "run/session.hpp"

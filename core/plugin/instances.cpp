@@ -1,4 +1,4 @@
-#include "plugin/instances.hpp"
+#include <siglab/plugin/instances.hpp>
 
 #include <algorithm>
 #include <cmath>

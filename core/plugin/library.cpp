@@ -1,6 +1,6 @@
-#include "plugin/library.hpp"
+#include <siglab/plugin/library.hpp>
 
-#include "plugin/sha256.hpp"
+#include <siglab/plugin/sha256.hpp>
 
 #define BOOST_DLL_USE_STD_FS
 #include <vector>  // Boost 1.74's library_info.hpp needs it before itself with BOOST_DLL_USE_STD_FS

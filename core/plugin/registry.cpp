@@ -1,4 +1,4 @@
-#include "plugin/registry.hpp"
+#include <siglab/plugin/registry.hpp>
 
 #include <algorithm>
 #include <cstdlib>

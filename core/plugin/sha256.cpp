@@ -1,5 +1,5 @@
 // FIPS 180-4 SHA-256, written out because no Debian crypto library is otherwise needed.
-#include "plugin/sha256.hpp"
+#include <siglab/plugin/sha256.hpp>
 
 #include <algorithm>
 #include <array>

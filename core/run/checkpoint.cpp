@@ -1,6 +1,6 @@
 #include "run/checkpoint.hpp"
 
-#include "plugin/sha256.hpp"
+#include <siglab/plugin/sha256.hpp>
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -2,7 +2,7 @@
 // seed the replay buffer of algorithms that want demos) and by `siglab demo`.
 #pragma once
 
-#include "plugin/instances.hpp"
+#include <siglab/plugin/instances.hpp>
 
 #include <cstdint>
 #include <vector>

@@ -3,8 +3,8 @@
 // refusing it; it surfaces as ConfigError or PluginError before the database is touched.
 #pragma once
 
-#include "plugin/instances.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/plugin/instances.hpp>
+#include <siglab/plugin/registry.hpp>
 #include "run/metrics.hpp"
 #include "run/run_config.hpp"
 #include "run/trainer.hpp"

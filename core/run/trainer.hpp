@@ -4,7 +4,7 @@
 
 #include <siglab/db/experiment_db.hpp>
 #include "run/checkpoint.hpp"
-#include "plugin/instances.hpp"
+#include <siglab/plugin/instances.hpp>
 #include "run/metrics.hpp"
 #include "run/run_config.hpp"
 

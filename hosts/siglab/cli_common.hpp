@@ -2,8 +2,8 @@
 #pragma once
 
 #include <siglab/db/experiment_db.hpp>
-#include "plugin/instances.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/plugin/instances.hpp>
+#include <siglab/plugin/registry.hpp>
 
 #include <nlohmann/json.hpp>
 

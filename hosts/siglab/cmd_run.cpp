@@ -11,7 +11,7 @@
 #include "run_signals.hpp"
 
 #include <siglab/db/experiment_db.hpp>
-#include "plugin/sha256.hpp"
+#include <siglab/plugin/sha256.hpp>
 #include "run/checkpoint.hpp"
 #include "run/session.hpp"
 #include "run/trainer.hpp"

@@ -4,7 +4,7 @@
 // horizon), so a config default changed in a plugin changes the estimate too.
 #pragma once
 
-#include "plugin/registry.hpp"
+#include <siglab/plugin/registry.hpp>
 #include "sweep/cost_estimate.hpp"
 #include "sweep/sweep_file.hpp"
 

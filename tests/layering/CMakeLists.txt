@@ -17,5 +17,5 @@ endfunction()
 
 siglab_layering_case(layering_plugin_includes_run run/trainer.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_plugin_includes_db siglab/db/experiment_db.hpp siglab::sdk siglab::nn siglab::rl)
-siglab_layering_case(layering_plugin_includes_plugin_loader plugin/registry.hpp siglab::sdk siglab::nn siglab::rl)
+siglab_layering_case(layering_plugin_includes_plugin_loader siglab/plugin/registry.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_nn_alone_includes_rl siglab/rl/targets.hpp siglab::sdk siglab::nn)

@@ -1,8 +1,8 @@
 // Pendulum against Gymnasium's Pendulum-v1 equations, its episode rules, and determinism.
 #include <catch2/catch.hpp>
 
-#include "plugin/instances.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/plugin/instances.hpp>
+#include <siglab/plugin/registry.hpp>
 
 #include <cmath>
 #include <numbers>

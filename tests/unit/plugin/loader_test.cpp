@@ -2,8 +2,8 @@
 // and never crashes; good libraries load and create working instances.
 #include <catch2/catch.hpp>
 
-#include "plugin/instances.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/plugin/instances.hpp>
+#include <siglab/plugin/registry.hpp>
 #include "process.hpp"
 
 #include <filesystem>

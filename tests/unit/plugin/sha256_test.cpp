@@ -1,7 +1,7 @@
 // SHA-256 against the FIPS 180-4 test vectors, including a message over one block.
 #include <catch2/catch.hpp>
 
-#include "plugin/sha256.hpp"
+#include <siglab/plugin/sha256.hpp>
 #include "process.hpp"
 
 TEST_CASE("sha256 of the standard test vectors", "[sha256]") {

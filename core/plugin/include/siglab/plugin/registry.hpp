@@ -2,7 +2,7 @@
 // check; the others are listed with the reason, so `siglab plugins` can show why.
 #pragma once
 
-#include "plugin/library.hpp"
+#include <siglab/plugin/library.hpp>
 
 #include <string>
 #include <vector>

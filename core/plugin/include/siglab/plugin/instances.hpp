@@ -3,7 +3,7 @@
 // name the component and carry the plugin's own message.
 #pragma once
 
-#include "plugin/library.hpp"
+#include <siglab/plugin/library.hpp>
 
 #include <siglab/sdk/types.hpp>
 
