@@ -10,9 +10,9 @@
 #include <siglab/db/experiment_db.hpp>
 #include <siglab/plugin/registry.hpp>
 #include <siglab/rl/replay_buffer.hpp>
-#include "run/checkpoint.hpp"
-#include "run/session.hpp"
-#include "run/trainer.hpp"
+#include <siglab/run/checkpoint.hpp>
+#include <siglab/run/session.hpp>
+#include <siglab/run/trainer.hpp>
 
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "run/checkpoint.hpp"
+#include <siglab/run/checkpoint.hpp>
 
 #include <siglab/plugin/sha256.hpp>
 

@@ -1,4 +1,4 @@
-#include "run/demonstrations.hpp"
+#include <siglab/run/demonstrations.hpp>
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "run/json_schema.hpp"
+#include <siglab/run/json_schema.hpp>
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "run/json_text.hpp"
+#include <siglab/run/json_text.hpp>
 
 #include <cerrno>
 #include <cstring>

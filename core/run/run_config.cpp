@@ -1,4 +1,4 @@
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 #include <sstream>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "run/session.hpp"
+#include <siglab/run/session.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
-#include "run/trainer.hpp"
+#include <siglab/run/trainer.hpp>
 
 #include <siglab/rl/replay_buffer.hpp>
-#include "run/demonstrations.hpp"
-#include "run/divergence.hpp"
-#include "run/schedule.hpp"
+#include <siglab/run/demonstrations.hpp>
+#include <siglab/run/divergence.hpp>
+#include <siglab/run/schedule.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 #include "sweep/cost_estimate.hpp"
 
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "sweep/manifest.hpp"
 
-#include "run/json_schema.hpp"
-#include "run/json_text.hpp"
+#include <siglab/run/json_schema.hpp>
+#include <siglab/run/json_text.hpp>
 #include "sweep/run_key.hpp"
 
 #include <filesystem>

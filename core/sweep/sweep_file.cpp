@@ -1,6 +1,6 @@
 #include "sweep/sweep_file.hpp"
 
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 #include "sweep/run_key.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "cli_common.hpp"
 
-#include "run/json_schema.hpp"
-#include "run/run_config.hpp"
+#include <siglab/run/json_schema.hpp>
+#include <siglab/run/run_config.hpp>
 
 #include <cstring>
 #include <filesystem>

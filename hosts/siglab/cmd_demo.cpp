@@ -5,8 +5,8 @@
 #include "platform_info.hpp"
 
 #include <siglab/db/experiment_db.hpp>
-#include "run/demonstrations.hpp"
-#include "run/run_config.hpp"
+#include <siglab/run/demonstrations.hpp>
+#include <siglab/run/run_config.hpp>
 
 #include <siglab/sdk/random.hpp>
 

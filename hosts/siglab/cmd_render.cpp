@@ -4,8 +4,8 @@
 #include "commands.hpp"
 #include "scene_svg.hpp"
 
-#include "run/demonstrations.hpp"
-#include "run/json_schema.hpp"
+#include <siglab/run/demonstrations.hpp>
+#include <siglab/run/json_schema.hpp>
 
 #include <siglab/sdk/random.hpp>
 

@@ -12,9 +12,9 @@
 
 #include <siglab/db/experiment_db.hpp>
 #include <siglab/plugin/sha256.hpp>
-#include "run/checkpoint.hpp"
-#include "run/session.hpp"
-#include "run/trainer.hpp"
+#include <siglab/run/checkpoint.hpp>
+#include <siglab/run/session.hpp>
+#include <siglab/run/trainer.hpp>
 #include "sweep/manifest.hpp"
 
 #include <filesystem>

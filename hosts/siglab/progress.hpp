@@ -1,7 +1,7 @@
 // The progress line a run shows on a terminal, and the summary it prints at the end.
 #pragma once
 
-#include "run/trainer.hpp"
+#include <siglab/run/trainer.hpp>
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #include "sweep_estimate.hpp"
 
-#include "run/run_config.hpp"
-#include "run/session.hpp"
+#include <siglab/run/run_config.hpp>
+#include <siglab/run/session.hpp>
 
 #include <cstdio>
 #include <map>

@@ -24,12 +24,13 @@ endif()
 
 set(fuzz_all ${fuzz_sources} ${PROJECT_SOURCE_DIR}/core/run/json_text.cpp ${PROJECT_SOURCE_DIR}/core/run/json_schema.cpp
     ${PROJECT_SOURCE_DIR}/core/run/run_config.cpp ${PROJECT_BINARY_DIR}/core/run/embedded_kRunConfigSchema.cpp)
+set(fuzz_run_headers ${PROJECT_SOURCE_DIR}/core/run/include/siglab/run)
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/siglab_config_fuzzer)
 add_custom_command(OUTPUT ${fuzzer}
   COMMAND ${SIGLAB_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -DSIGLAB_LIBFUZZER -I${PROJECT_SOURCE_DIR}/core -I${CMAKE_CURRENT_SOURCE_DIR} ${fuzz_all} -o ${fuzzer}
-  DEPENDS ${fuzz_all} ${PROJECT_SOURCE_DIR}/core/run/run_config.hpp ${PROJECT_SOURCE_DIR}/core/run/json_text.hpp
-          ${PROJECT_SOURCE_DIR}/core/run/json_schema.hpp ${CMAKE_CURRENT_SOURCE_DIR}/config_input.hpp
+          -DSIGLAB_LIBFUZZER -I${PROJECT_SOURCE_DIR}/core/run/include -I${CMAKE_CURRENT_SOURCE_DIR} ${fuzz_all} -o ${fuzzer}
+  DEPENDS ${fuzz_all} ${fuzz_run_headers}/run_config.hpp ${fuzz_run_headers}/json_text.hpp
+          ${fuzz_run_headers}/json_schema.hpp ${CMAKE_CURRENT_SOURCE_DIR}/config_input.hpp
   COMMENT "Building the config fuzzer with clang (libFuzzer, ASan, UBSan)" VERBATIM)
 add_custom_target(config_fuzzer_binary ALL DEPENDS ${fuzzer})
 # New inputs go to a working corpus in the build tree (the first directory); the committed seed

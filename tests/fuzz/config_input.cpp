@@ -1,6 +1,6 @@
 #include "config_input.hpp"
 
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 #include <cstdio>
 #include <cstdlib>

@@ -15,7 +15,7 @@ function(siglab_layering_case name header)
                        PASS_REGULAR_EXPRESSION "${header_re}(: No such file|' file not found)")
 endfunction()
 
-siglab_layering_case(layering_plugin_includes_run run/trainer.hpp siglab::sdk siglab::nn siglab::rl)
+siglab_layering_case(layering_plugin_includes_run siglab/run/trainer.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_plugin_includes_db siglab/db/experiment_db.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_plugin_includes_plugin_loader siglab/plugin/registry.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_nn_alone_includes_rl siglab/rl/targets.hpp siglab::sdk siglab::nn)

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "process.hpp"
-#include "run/checkpoint.hpp"
+#include <siglab/run/checkpoint.hpp>
 
 #include <signal.h>
 #include <sys/wait.h>

@@ -1,7 +1,7 @@
 // The JSON Schema subset: every keyword it claims, with the message a user sees.
 #include <catch2/catch.hpp>
 
-#include "run/json_schema.hpp"
+#include <siglab/run/json_schema.hpp>
 
 using nlohmann::json;
 using siglab::run::ConfigError;

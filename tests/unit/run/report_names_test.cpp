@@ -2,7 +2,7 @@
 // 1 to 63 bytes), enforced in the SDK at the call and in the host at its callback.
 #include <catch2/catch.hpp>
 
-#include "run/metrics.hpp"
+#include <siglab/run/metrics.hpp>
 
 #include <siglab/sdk/context.hpp>
 

@@ -1,7 +1,7 @@
 // The run config: overrides, the host's schema, and the cross-field rules.
 #include <catch2/catch.hpp>
 
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 using nlohmann::json;
 using namespace siglab::run;

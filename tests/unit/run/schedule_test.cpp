@@ -1,7 +1,7 @@
 // The interaction schedule: always before the switch, f_less env steps per timestep after it.
 #include <catch2/catch.hpp>
 
-#include "run/schedule.hpp"
+#include <siglab/run/schedule.hpp>
 
 using siglab::run::InteractionSchedule;
 using siglab::run::ScheduleConfig;

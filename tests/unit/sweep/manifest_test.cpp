@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "process.hpp"
-#include "run/json_schema.hpp"
+#include <siglab/run/json_schema.hpp>
 #include "sweep/manifest.hpp"
 
 #include <fstream>

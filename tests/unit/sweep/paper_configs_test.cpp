@@ -2,7 +2,7 @@
 // sweep (with paper.rules.json) must agree, and they carry the spec's per-task values.
 #include <catch2/catch.hpp>
 
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 #include "sweep/sweep_file.hpp"
 
 #include <filesystem>

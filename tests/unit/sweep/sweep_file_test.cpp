@@ -2,7 +2,7 @@
 // duplicates, stable keys, and sweep files that are refused.
 #include <catch2/catch.hpp>
 
-#include "run/json_schema.hpp"
+#include <siglab/run/json_schema.hpp>
 #include "sweep/run_key.hpp"
 #include "sweep/sweep_file.hpp"
 

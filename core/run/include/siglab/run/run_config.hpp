@@ -3,8 +3,8 @@
 // the schemas their plugins declare, once the plugins are found.
 #pragma once
 
-#include "run/json_schema.hpp"
-#include "run/json_text.hpp"
+#include <siglab/run/json_schema.hpp>
+#include <siglab/run/json_text.hpp>
 
 #include <nlohmann/json.hpp>
 

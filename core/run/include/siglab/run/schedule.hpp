@@ -7,7 +7,7 @@
 #pragma once
 
 #include <siglab/base/bytes.hpp>
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 #include <cmath>
 #include <cstdint>

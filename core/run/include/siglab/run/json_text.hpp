@@ -3,7 +3,7 @@
 // path where the parser stood, so "1e400" says which key holds it instead of a library message.
 #pragma once
 
-#include "run/json_schema.hpp"
+#include <siglab/run/json_schema.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -5,9 +5,9 @@
 
 #include <siglab/plugin/instances.hpp>
 #include <siglab/plugin/registry.hpp>
-#include "run/metrics.hpp"
-#include "run/run_config.hpp"
-#include "run/trainer.hpp"
+#include <siglab/run/metrics.hpp>
+#include <siglab/run/run_config.hpp>
+#include <siglab/run/trainer.hpp>
 
 #include <memory>
 #include <optional>

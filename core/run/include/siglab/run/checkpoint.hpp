@@ -9,7 +9,7 @@
 #pragma once
 
 #include <siglab/db/experiment_db.hpp>
-#include "run/run_config.hpp"
+#include <siglab/run/run_config.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -3,10 +3,10 @@
 #pragma once
 
 #include <siglab/db/experiment_db.hpp>
-#include "run/checkpoint.hpp"
+#include <siglab/run/checkpoint.hpp>
 #include <siglab/plugin/instances.hpp>
-#include "run/metrics.hpp"
-#include "run/run_config.hpp"
+#include <siglab/run/metrics.hpp>
+#include <siglab/run/run_config.hpp>
 
 #include <atomic>
 #include <functional>
