@@ -1,4 +1,4 @@
-#include "sweep/cost_estimate.hpp"
+#include <siglab/sweep/cost_estimate.hpp>
 
 #include <siglab/run/run_config.hpp>
 

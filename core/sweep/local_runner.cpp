@@ -1,4 +1,4 @@
-#include "sweep/local_runner.hpp"
+#include <siglab/sweep/local_runner.hpp>
 
 #include <siglab/db/experiment_db.hpp>
 #include <siglab/db/run_keys.hpp>

@@ -1,8 +1,8 @@
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/manifest.hpp>
 
 #include <siglab/run/json_schema.hpp>
 #include <siglab/run/json_text.hpp>
-#include "sweep/run_key.hpp"
+#include <siglab/sweep/run_key.hpp>
 
 #include <filesystem>
 #include <fstream>

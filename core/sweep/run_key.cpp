@@ -1,4 +1,4 @@
-#include "sweep/run_key.hpp"
+#include <siglab/sweep/run_key.hpp>
 
 #include <cstdint>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sweep/slurm_script.hpp"
+#include <siglab/sweep/slurm_script.hpp>
 
 #include <filesystem>
 

@@ -1,7 +1,7 @@
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <siglab/run/run_config.hpp>
-#include "sweep/run_key.hpp"
+#include <siglab/sweep/run_key.hpp>
 
 #include <algorithm>
 #include <filesystem>

@@ -15,7 +15,7 @@
 #include <siglab/run/checkpoint.hpp>
 #include <siglab/run/session.hpp>
 #include <siglab/run/trainer.hpp>
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/manifest.hpp>
 
 #include <filesystem>
 #include <iostream>

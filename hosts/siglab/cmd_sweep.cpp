@@ -4,7 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/manifest.hpp>
 #include "sweep_estimate.hpp"
 
 #include <filesystem>

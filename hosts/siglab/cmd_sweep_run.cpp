@@ -3,9 +3,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "sweep/cost_estimate.hpp"
-#include "sweep/local_runner.hpp"
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/cost_estimate.hpp>
+#include <siglab/sweep/local_runner.hpp>
+#include <siglab/sweep/manifest.hpp>
 
 #include <unistd.h>
 

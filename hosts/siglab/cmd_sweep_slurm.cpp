@@ -5,9 +5,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "sweep/local_runner.hpp"
-#include "sweep/manifest.hpp"
-#include "sweep/slurm_script.hpp"
+#include <siglab/sweep/local_runner.hpp>
+#include <siglab/sweep/manifest.hpp>
+#include <siglab/sweep/slurm_script.hpp>
 
 #include <filesystem>
 #include <fstream>

@@ -1,12 +1,12 @@
 // siglab sweep expand --estimate: each cell's estimated CPU time from the cost table
-// (core/sweep/cost_estimate.hpp), with the facts the estimate needs taken from the cell's
+// (core/sweep/include/siglab/sweep/cost_estimate.hpp), with the facts the estimate needs taken from the cell's
 // plugins themselves (their resolved configs, the algorithm's batch and window, the task's
 // horizon), so a config default changed in a plugin changes the estimate too.
 #pragma once
 
 #include <siglab/plugin/registry.hpp>
-#include "sweep/cost_estimate.hpp"
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/cost_estimate.hpp>
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // The CPU-time estimate of a sweep cell: counts of updates and env steps from the trainer's
 // settings, costs from the table (exact, scaled between widths and batches), and the notes for what
 // it had to assume or could not find.
-#include "sweep/cost_estimate.hpp"
+#include <siglab/sweep/cost_estimate.hpp>
 
 #include <catch2/catch.hpp>
 

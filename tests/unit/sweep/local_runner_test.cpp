@@ -2,7 +2,7 @@
 // themselves are tested end to end (tests/e2e/sweep).
 #include <catch2/catch.hpp>
 
-#include "sweep/local_runner.hpp"
+#include <siglab/sweep/local_runner.hpp>
 
 using namespace siglab::sweep;
 

@@ -3,7 +3,7 @@
 
 #include "process.hpp"
 #include <siglab/run/json_schema.hpp>
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/manifest.hpp>
 
 #include <fstream>
 

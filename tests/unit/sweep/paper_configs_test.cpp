@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <siglab/run/run_config.hpp>
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <filesystem>
 #include <map>

@@ -6,7 +6,7 @@
 #include "gqe.hpp"
 #include "oefd.hpp"
 #include "sig_config.hpp"
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <functional>
 #include <map>

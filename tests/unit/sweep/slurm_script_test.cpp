@@ -1,7 +1,7 @@
 // The Slurm job script's text: the array, the options, scratch and the move into results/.
 #include <catch2/catch.hpp>
 
-#include "sweep/slurm_script.hpp"
+#include <siglab/sweep/slurm_script.hpp>
 
 using namespace siglab::sweep;
 

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <siglab/run/json_schema.hpp>
-#include "sweep/run_key.hpp"
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/run_key.hpp>
+#include <siglab/sweep/sweep_file.hpp>
 
 using nlohmann::json;
 using siglab::sweep::Cell;

@@ -5,7 +5,7 @@
 // file, next to the new one).
 #pragma once
 
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <atomic>
 #include <functional>

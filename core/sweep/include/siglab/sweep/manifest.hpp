@@ -3,7 +3,7 @@
 // Line I is cell I: {"index", "key", "axes", "overrides", "config"}.
 #pragma once
 
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <string>
 #include <vector>

@@ -6,7 +6,7 @@
 // requeued (or resubmitted) task copies both back and resumes the run instead of starting over.
 #pragma once
 
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <string>
 #include <vector>
