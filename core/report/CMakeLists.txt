@@ -15,5 +15,6 @@ add_library(siglab_report STATIC
   stats.cpp
   svg.cpp
   table.cpp)
-target_include_directories(siglab_report PUBLIC ${PROJECT_SOURCE_DIR}/core)
+# Its own include root only: <siglab/report/xxx.hpp>. Not installed: the report is the host's.
+target_include_directories(siglab_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(siglab_report PUBLIC siglab_db PRIVATE siglab_sdk nlohmann_json::nlohmann_json)

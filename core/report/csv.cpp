@@ -1,5 +1,5 @@
 // --format csv: one file per table, RFC 4180 quoting, full-precision numbers.
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
 #include <cctype>
 #include <filesystem>

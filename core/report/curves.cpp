@@ -1,6 +1,6 @@
-#include "report/curves.hpp"
+#include <siglab/report/curves.hpp>
 
-#include "report/stats.hpp"
+#include <siglab/report/stats.hpp>
 
 #include <cmath>
 #include <map>

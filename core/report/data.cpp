@@ -1,4 +1,4 @@
-#include "report/data.hpp"
+#include <siglab/report/data.hpp>
 
 #include <siglab/db/sqlite_stmt.hpp>
 

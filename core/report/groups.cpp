@@ -1,4 +1,4 @@
-#include "report/groups.hpp"
+#include <siglab/report/groups.hpp>
 
 #include <nlohmann/json.hpp>
 

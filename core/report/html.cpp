@@ -1,4 +1,4 @@
-#include "report/html.hpp"
+#include <siglab/report/html.hpp>
 
 namespace siglab::report {
 

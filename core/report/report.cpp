@@ -1,6 +1,6 @@
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
-#include "report/sections.hpp"
+#include <siglab/report/sections.hpp>
 
 namespace siglab::report {
 

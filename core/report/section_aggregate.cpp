@@ -1,9 +1,9 @@
 // Section 4: aggregates across tasks (rliable, Agarwal et al. 2021): the interquartile mean with a
 // stratified-bootstrap 95% interval, and performance profiles with bootstrap bands.
-#include "report/groups.hpp"
-#include "report/sections.hpp"
-#include "report/stats.hpp"
-#include "report/svg.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
+#include <siglab/report/stats.hpp>
+#include <siglab/report/svg.hpp>
 
 #include <algorithm>
 #include <cmath>

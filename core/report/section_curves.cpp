@@ -1,7 +1,7 @@
 // Section 1: evaluation success and return per task and group, and the real-interaction steps.
-#include "report/groups.hpp"
-#include "report/sections.hpp"
-#include "report/svg.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
+#include <siglab/report/svg.hpp>
 
 #include <cmath>
 #include <limits>

@@ -1,8 +1,8 @@
 // Section 3: the paper's table 2 (env interaction steps kappa with and without SIG, and delta,
 // eqs. 15-17) from v_reduction_ratio, the fixed-vs-adaptive switch ablation from
 // v_switch_ablation, and the with/without-AVM ablation (the AVM flag lives in config_json).
-#include "report/groups.hpp"
-#include "report/sections.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
 
 #include <map>
 #include <set>

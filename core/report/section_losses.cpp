@@ -1,8 +1,8 @@
 // Section 2: SIG's switch inputs over time (paper figure 10): L_ssg with its running mean mu_t
 // against eps, and sigma_t against tau (the switch needs mu_t < eps and sigma_t < tau, eq. 14).
-#include "report/groups.hpp"
-#include "report/sections.hpp"
-#include "report/svg.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
+#include <siglab/report/svg.hpp>
 
 namespace siglab::report {
 namespace {

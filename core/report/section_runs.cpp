@@ -1,7 +1,7 @@
 // Section 5: every run with its status (stale = a 'running' run whose heartbeat stopped), the
 // config keys whose values differ between groups, and where each group's wall-clock time went.
-#include "report/groups.hpp"
-#include "report/sections.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
 
 #include <nlohmann/json.hpp>
 

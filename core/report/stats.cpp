@@ -1,4 +1,4 @@
-#include "report/stats.hpp"
+#include <siglab/report/stats.hpp>
 
 #include <siglab/sdk/random.hpp>
 

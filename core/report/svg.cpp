@@ -1,6 +1,6 @@
-#include "report/svg.hpp"
+#include <siglab/report/svg.hpp>
 
-#include "report/html.hpp"
+#include <siglab/report/html.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "report/table.hpp"
+#include <siglab/report/table.hpp>
 
 #include <cmath>
 #include <cstdio>

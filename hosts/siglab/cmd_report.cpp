@@ -3,7 +3,7 @@
 #include "commands.hpp"
 
 #include <siglab/db/experiment_db.hpp>
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
 #include <filesystem>
 #include <fstream>

@@ -3,7 +3,7 @@
 
 #include "process.hpp"
 
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
 #include <filesystem>
 

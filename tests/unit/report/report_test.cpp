@@ -8,8 +8,8 @@
 #include "sqlite_rows.hpp"
 #include "synthetic_db.hpp"
 
-#include "report/report.hpp"
-#include "report/stats.hpp"
+#include <siglab/report/report.hpp>
+#include <siglab/report/stats.hpp>
 
 #include <cstdlib>
 #include <filesystem>

@@ -2,7 +2,7 @@
 // direct re-computation with the same seed.
 #include <catch2/catch.hpp>
 
-#include "report/stats.hpp"
+#include <siglab/report/stats.hpp>
 
 #include <siglab/sdk/random.hpp>
 

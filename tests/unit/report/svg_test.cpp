@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "report/curves.hpp"
-#include "report/html.hpp"
-#include "report/svg.hpp"
+#include <siglab/report/curves.hpp>
+#include <siglab/report/html.hpp>
+#include <siglab/report/svg.hpp>
 
 using namespace siglab::report;
 

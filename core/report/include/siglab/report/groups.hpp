@@ -2,7 +2,7 @@
 // generator x switch mode x AVM), the rows and lines of every table and figure.
 #pragma once
 
-#include "report/data.hpp"
+#include <siglab/report/data.hpp>
 
 #include <map>
 #include <optional>

@@ -3,9 +3,9 @@
 // rliable aggregates, and the run list with config differences and the compute split.
 #pragma once
 
-#include "report/data.hpp"
-#include "report/html.hpp"
-#include "report/table.hpp"
+#include <siglab/report/data.hpp>
+#include <siglab/report/html.hpp>
+#include <siglab/report/table.hpp>
 
 #include <cstdint>
 #include <optional>

@@ -2,7 +2,7 @@
 // no scripts, no network).
 #pragma once
 
-#include "report/table.hpp"
+#include <siglab/report/table.hpp>
 
 #include <string>
 #include <string_view>

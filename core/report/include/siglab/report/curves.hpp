@@ -3,7 +3,7 @@
 // the runs at each timestep they share. Unsmoothed, this is exactly v_curve.
 #pragma once
 
-#include "report/data.hpp"
+#include <siglab/report/data.hpp>
 
 #include <vector>
 

@@ -2,8 +2,8 @@
 // table it makes (also those shown only in the CSV export) to r.tables.
 #pragma once
 
-#include "report/curves.hpp"
-#include "report/report.hpp"
+#include <siglab/report/curves.hpp>
+#include <siglab/report/report.hpp>
 
 namespace siglab::report {
 
