@@ -1,5 +1,6 @@
 # Layering the compiler enforces: a target sees only the include roots of the libraries it links,
-# so a plugin (linking the SDK, nn, rl) cannot reach the host's headers, and nn alone not rl's.
+# so a plugin (linking the SDK, nn, rl) cannot reach the host's headers, nn alone not rl's, and a
+# host library not the headers of one it does not link.
 # Each case is a source that must not compile. Its object library is left out of `all`; the test
 # builds it and passes only when the compiler names the header it could not find, so any other
 # failure (a typo here, a missing target) fails the test rather than passing it.
@@ -18,4 +19,10 @@ endfunction()
 siglab_layering_case(layering_plugin_includes_run siglab/run/trainer.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_plugin_includes_db siglab/db/experiment_db.hpp siglab::sdk siglab::nn siglab::rl)
 siglab_layering_case(layering_plugin_includes_plugin_loader siglab/plugin/registry.hpp siglab::sdk siglab::nn siglab::rl)
+siglab_layering_case(layering_plugin_includes_sweep siglab/sweep/manifest.hpp siglab::sdk siglab::nn siglab::rl)
+siglab_layering_case(layering_plugin_includes_report siglab/report/report.hpp siglab::sdk siglab::nn siglab::rl)
+# The host libraries have one include root each too: a library sees only what it links.
+siglab_layering_case(layering_db_alone_includes_run siglab/run/trainer.hpp siglab::sdk siglab_db)
+siglab_layering_case(layering_report_includes_sweep siglab/sweep/manifest.hpp siglab::sdk siglab_report)
+siglab_layering_case(layering_plugin_loader_includes_db siglab/db/experiment_db.hpp siglab::sdk siglab_plugin)
 siglab_layering_case(layering_nn_alone_includes_rl siglab/rl/targets.hpp siglab::sdk siglab::nn)
