@@ -5,13 +5,6 @@
 
 namespace siglab::test {
 
-// A context with no config (every default) and no host, for task classes built directly.
-inline sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return sdk::Context(args);
-}
-
 // Hash of the first env's observations over `steps` seeded random steps from reset(seed), with a
 // second env stepped (on its own seed) between each of them. Pass the same env twice to step it
 // alone. Stops early when the first env's episode ends.

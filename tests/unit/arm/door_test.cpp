@@ -13,7 +13,7 @@ using siglab::test::CEnv;
 using siglab::test::default_context;
 
 namespace {
-const siglab_env_api* api() { return siglab::sdk::detail::env_table<Door>(); }
+const siglab_env_api* api() { return siglab::test::env_api<Door>(); }
 }  // namespace
 
 TEST_CASE("door reset: closed and latched, obs in the spec's order", "[arm][door]") {

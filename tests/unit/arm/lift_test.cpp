@@ -13,7 +13,7 @@ using siglab::test::CEnv;
 using siglab::test::default_context;
 
 namespace {
-const siglab_env_api* api() { return siglab::sdk::detail::env_table<Lift>(); }
+const siglab_env_api* api() { return siglab::test::env_api<Lift>(); }
 }  // namespace
 
 TEST_CASE("lift reset: cube on the table near its centre, TCP above it, obs in the spec's order", "[arm][lift]") {
@@ -45,12 +45,7 @@ TEST_CASE("lift: the closed gripper holds the cube while lifting, the open one c
   Lift env{default_context()};
   std::vector<float> obs(42), act(7);
   env.reset(7, obs);
-  siglab::sdk::StepResult r;
-  for (int t = 0; t < 50 && !r.terminated; ++t) {
-    env.demo_act(act);
-    r = env.step(act, obs);
-  }
-  REQUIRE(r.success);
+  REQUIRE(siglab::test::run_demonstrator(env, obs, act, 50).success);
   // Keep squeezing and raise the target 10 cm more over 10 steps: the cube follows the TCP.
   odekit::Arm& arm = env.arm();
   const double offset = odekit::position(env.cube().body)[2] - arm.tcp().translation().z();
@@ -68,7 +63,7 @@ TEST_CASE("lift: the closed gripper holds the cube while lifting, the open one c
   for (int t = 0; t < 50; ++t) {
     env.demo_act(act);
     act[6] = -1.0f;
-    r = env.step(act, obs);
+    const siglab::sdk::StepResult r = env.step(act, obs);
     REQUIRE(!r.success);
     if (r.truncated) break;
   }

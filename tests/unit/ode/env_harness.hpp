@@ -5,11 +5,37 @@
 #include <siglab/sdk/random.hpp>
 
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace siglab::test {
+
+// A context with no config (every default) and no host, for task classes built directly.
+inline sdk::Context default_context() {
+  static siglab_create_args args{};
+  args.struct_size = sizeof args;
+  return sdk::Context(args);
+}
+
+// The SDK's C table of task class T, as its plugin library offers it.
+template <class T>
+const siglab_env_api* env_api() {
+  return sdk::detail::env_table<T>();
+}
+
+// Steps a task class with its demonstrator from its current state until the episode ends or
+// max_steps have run; returns the last step's result.
+template <class E>
+sdk::StepResult run_demonstrator(E& env, std::span<float> obs, std::span<float> act, int max_steps) {
+  sdk::StepResult r;
+  for (int t = 0; t < max_steps && !r.terminated; ++t) {
+    env.demo_act(act);
+    r = env.step(act, obs);
+  }
+  return r;
+}
 
 class CEnv {
  public:

@@ -9,15 +9,11 @@
 
 using siglab::envs::Extraction;
 using siglab::test::CEnv;
+using siglab::test::default_context;
 using siglab::test::check_task_spec;
 
 namespace {
-const siglab_env_api* api() { return siglab::sdk::detail::env_table<Extraction>(); }
-siglab::sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return siglab::sdk::Context(args);
-}
+const siglab_env_api* api() { return siglab::test::env_api<Extraction>(); }
 }  // namespace
 
 TEST_CASE("extraction spec", "[ode][extraction]") {
@@ -50,12 +46,7 @@ TEST_CASE("the gripper closed on the red block lifts it and holds it for 20 step
   Extraction env{default_context()};
   std::vector<float> obs(27), act(4);
   env.reset(21, obs);
-  siglab::sdk::StepResult r;
-  for (int t = 0; t < 50 && !r.terminated; ++t) {
-    env.demo_act(act);
-    r = env.step(act, obs);
-  }
-  REQUIRE(r.success);
+  REQUIRE(siglab::test::run_demonstrator(env, obs, act, 50).success);
   // Keep squeezing and hold the palm still for 20 more control steps, past the episode's end.
   odekit::Gripper& g = env.gripper();
   const odekit::Vec3 palm = g.palm();

@@ -13,7 +13,7 @@ using siglab::test::CEnv;
 using siglab::test::check_task_spec;
 
 namespace {
-const siglab_env_api* api() { return siglab::sdk::detail::env_table<Navigation>(); }
+const siglab_env_api* api() { return siglab::test::env_api<Navigation>(); }
 
 siglab::sdk::Context context(const char* config = "{}") {
   static siglab_create_args args{};

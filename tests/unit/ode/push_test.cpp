@@ -9,15 +9,11 @@
 
 using siglab::envs::Push;
 using siglab::test::CEnv;
+using siglab::test::default_context;
 using siglab::test::check_task_spec;
 
 namespace {
-const siglab_env_api* api() { return siglab::sdk::detail::env_table<Push>(); }
-siglab::sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return siglab::sdk::Context(args);
-}
+const siglab_env_api* api() { return siglab::test::env_api<Push>(); }
 double distance_xy(const odekit::Vec3& a, const odekit::Vec3& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 }  // namespace
 

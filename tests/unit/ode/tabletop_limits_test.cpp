@@ -16,14 +16,10 @@
 
 using siglab::envs::Extraction;
 using siglab::envs::Push;
+using siglab::test::default_context;
 
 namespace {
 
-siglab::sdk::Context default_context() {
-  static siglab_create_args args{};
-  args.struct_size = sizeof args;
-  return siglab::sdk::Context(args);
-}
 
 double norm(const dReal* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
