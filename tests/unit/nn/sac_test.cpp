@@ -1,6 +1,7 @@
 // SAC: critic and actor loss gradients by central differences, the actor step forming no critic
 // weight gradients, MCAC through the shared target, divergence, determinism, save/load, the ABI.
 #include "algo_test_util.hpp"
+#include "critic_grad_check.hpp"
 #include "grad_check.hpp"
 #include "nn_test_util.hpp"
 
@@ -24,17 +25,8 @@ SacConfig small_config() { return test::small_config<SacConfig>(); }
 
 TEST_CASE("SAC critic loss gradient matches central differences (both critics)", "[sac][grad]") {
   Sac sac(small_config(), 3, 2, 1);
-  test::FakeBatch b(16, 3, 2, 2);
-  sac.compute_target(b.view);
-  for (int i = 0; i < 2; ++i) {
-    sac.critic_loss(b.view);
-    nn::Mlp& net = sac.critic(i).net();
-    const std::vector<float> g(net.grads().begin(), net.grads().end());
-    const auto r = test::check_gradient(net.params(), g, test::mlp_param_indices(net),
-                                        [&] { return sac.critic_loss(b.view).loss; }, {1e-3});
-    INFO("critic " << i << ": checked " << r.checked << " skipped " << r.skipped << " " << r.first_failure);
-    CHECK(r.ok());
-  }
+  const test::FakeBatch b(16, 3, 2, 2);
+  test::check_critic_gradients(sac, b.view);
 }
 
 TEST_CASE("SAC actor loss gradient matches central differences, critics get no weight gradients", "[sac][grad]") {

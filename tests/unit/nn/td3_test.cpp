@@ -1,6 +1,7 @@
 // TD3: critic and actor loss gradients by central differences, delayed actor and target updates,
 // target policy smoothing bounds, MCAC, determinism, save/load.
 #include "algo_test_util.hpp"
+#include "critic_grad_check.hpp"
 #include "grad_check.hpp"
 #include "nn_test_util.hpp"
 
@@ -23,17 +24,8 @@ std::vector<float> copy(std::span<const float> s) { return {s.begin(), s.end()};
 
 TEST_CASE("TD3 critic loss gradient matches central differences", "[td3][grad]") {
   Td3 td3(small_config(), 4, 2, 1);
-  test::FakeBatch b(16, 4, 2, 2);
-  td3.compute_target(b.view);
-  for (int i = 0; i < 2; ++i) {
-    td3.critic_loss(b.view);
-    nn::Mlp& net = td3.critic(i).net();
-    const std::vector<float> g = copy(net.grads());
-    const auto r = test::check_gradient(net.params(), g, test::mlp_param_indices(net),
-                                        [&] { return td3.critic_loss(b.view).loss; }, {1e-3});
-    INFO("critic " << i << ": checked " << r.checked << " skipped " << r.skipped << " " << r.first_failure);
-    CHECK(r.ok());
-  }
+  const test::FakeBatch b(16, 4, 2, 2);
+  test::check_critic_gradients(td3, b.view);
 }
 
 TEST_CASE("TD3 actor loss gradient matches central differences, no critic weight gradients", "[td3][grad]") {
