@@ -12,11 +12,14 @@
 #include <siglab/nn/param_ops.hpp>
 #include <siglab/nn/twin_critic.hpp>
 
+#include <siglab/rl/targets.hpp>
+
 #include <siglab/sdk/components.hpp>
 #include <siglab/sdk/random.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 
 namespace siglab::algorithms {
@@ -58,6 +61,16 @@ class ActorCriticBase : public sdk::Algorithm {
   void require_finite_loss(double loss, const char* which) const {
     if (!std::isfinite(loss))
       throw sdk::Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": " + which + " loss diverged (NaN/Inf)");
+  }
+  // y_ (1 x n) = r + mask gamma next_value over b's n rows, bounded below by their Monte Carlo
+  // returns with MCAC (rl::critic_target): how SAC and TD3 end compute_target, once they have
+  // the bootstrap value of every next state (next_value, n floats).
+  void td_target(const siglab_batch& b, const float* next_value) {
+    const auto column = [&b](const float* p) { return std::span<const float>(p, b.n); };
+    y_.resize(1, static_cast<int>(b.n));
+    rl::critic_target(column(b.reward), column(b.mask), column(next_value),
+                      config_.mcac ? column(b.mc_return) : std::span<const float>{},
+                      rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
   }
   // One optimiser step on the actor's gradients, clipped first when actor_grad_clip is set.
   void step_actor() {

@@ -4,7 +4,6 @@
 
 #include <siglab/nn/checkpoint.hpp>
 #include <siglab/nn/param_ops.hpp>
-#include <siglab/rl/targets.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,10 +32,6 @@ constexpr auto kSacSchema = join_literals(R"json({
 }  // namespace
 
 const char* const Sac::config_schema = kSacSchema.data();
-
-namespace {
-std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
-}  // namespace
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "sac", Sac::config_schema)); }
 
@@ -114,10 +109,7 @@ void Sac::soft_values(ConstMatMap next_obs) {
 void Sac::compute_target(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
   soft_values(nn::batch_view(b.next_obs, obs_dim_, n));
-  y_.resize(1, n);
-  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
-                    config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
-                    rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
+  td_target(b, next_value_.data());
 }
 
 double Sac::critic_penalty(const siglab_batch& /*batch*/) { return 0.0; }

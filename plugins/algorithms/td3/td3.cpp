@@ -4,7 +4,6 @@
 
 #include <siglab/nn/checkpoint.hpp>
 #include <siglab/nn/param_ops.hpp>
-#include <siglab/rl/targets.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,8 +31,6 @@ constexpr auto kTd3Schema = join_literals(R"json({
 const char* const Td3::config_schema = kTd3Schema.data();
 
 namespace {
-
-std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
 
 float clampf(double x, double lo, double hi) { return static_cast<float>(std::min(std::max(x, lo), hi)); }
 
@@ -90,10 +87,7 @@ void Td3::compute_target(const siglab_batch& b) {
       a(i, j) = clampf(a_bar(i, j) + noise, -1.0, 1.0);
     }
   const ConstMatMap next_value = critics_.target_min(next_obs, next_action_.cmap());
-  y_.resize(1, n);
-  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value.data(), b.n},
-                    config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
-                    rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
+  td_target(b, next_value.data());
 }
 
 Td3::CriticLoss Td3::critic_loss(const siglab_batch& b) {
