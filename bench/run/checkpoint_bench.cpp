@@ -7,12 +7,12 @@
 // is a real Trainer run of the same config into a scratch database, timed after its first updates.
 //
 //   siglab_checkpoint_bench [timesteps timed=300] [repeats=3]
-#include "db/experiment_db.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/plugin/registry.hpp>
 #include <siglab/rl/replay_buffer.hpp>
-#include "run/checkpoint.hpp"
-#include "run/session.hpp"
-#include "run/trainer.hpp"
+#include <siglab/run/checkpoint.hpp>
+#include <siglab/run/session.hpp>
+#include <siglab/run/trainer.hpp>
 
 #include <chrono>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // --format csv: one file per table, RFC 4180 quoting, full-precision numbers; and --figures, one
 // SVG file per plot, named the same safe way.
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
 #include <cctype>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // --format md: every table as a GitHub-flavoured Markdown table under its title, for pasting into
 // (or regenerating a part of) a results document. Numbers are shown as the HTML shows them.
-#include "report/report.hpp"
+#include <siglab/report/report.hpp>
 
 #include <algorithm>
 

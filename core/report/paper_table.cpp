@@ -1,4 +1,4 @@
-#include "report/paper_table.hpp"
+#include <siglab/report/paper_table.hpp>
 
 #include <cmath>
 #include <stdexcept>

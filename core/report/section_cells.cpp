@@ -3,9 +3,9 @@
 // interval), T_sig and how many seeds switched, delta against the matching baseline, and with
 // --paper the paper's kappa and delta and a verdict; and one row per run (run_results) with the
 // CPU and build it ran on, for anyone rerunning a cell.
-#include "report/groups.hpp"
-#include "report/sections.hpp"
-#include "report/stats.hpp"
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
+#include <siglab/report/stats.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 // What the siglab subcommands share: exit codes, plugin discovery, build facts.
 #pragma once
 
-#include "db/experiment_db.hpp"
-#include "plugin/instances.hpp"
-#include "plugin/registry.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/plugin/instances.hpp>
+#include <siglab/plugin/registry.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -4,9 +4,9 @@
 #include "commands.hpp"
 #include "platform_info.hpp"
 
-#include "db/experiment_db.hpp"
-#include "run/demonstrations.hpp"
-#include "run/run_config.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/run/demonstrations.hpp>
+#include <siglab/run/run_config.hpp>
 
 #include <siglab/sdk/random.hpp>
 

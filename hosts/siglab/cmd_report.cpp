@@ -2,9 +2,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-#include "db/experiment_db.hpp"
-#include "report/report.hpp"
-#include "run/json_text.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/report/report.hpp>
+#include <siglab/run/json_text.hpp>
 
 #include <filesystem>
 #include <fstream>

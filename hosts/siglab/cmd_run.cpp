@@ -10,12 +10,12 @@
 #include "progress.hpp"
 #include "run_signals.hpp"
 
-#include "db/experiment_db.hpp"
-#include "plugin/sha256.hpp"
-#include "run/checkpoint.hpp"
-#include "run/session.hpp"
-#include "run/trainer.hpp"
-#include "sweep/manifest.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/plugin/sha256.hpp>
+#include <siglab/run/checkpoint.hpp>
+#include <siglab/run/session.hpp>
+#include <siglab/run/trainer.hpp>
+#include <siglab/sweep/manifest.hpp>
 
 #include <filesystem>
 #include <iostream>

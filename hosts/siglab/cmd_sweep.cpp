@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "sweep_expand.hpp"
 
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/manifest.hpp>
 #include "sweep_estimate.hpp"
 
 #include <filesystem>

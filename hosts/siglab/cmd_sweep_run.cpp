@@ -4,9 +4,9 @@
 #include "commands.hpp"
 #include "sweep_expand.hpp"
 
-#include "sweep/cost_estimate.hpp"
-#include "sweep/local_runner.hpp"
-#include "sweep/manifest.hpp"
+#include <siglab/sweep/cost_estimate.hpp>
+#include <siglab/sweep/local_runner.hpp>
+#include <siglab/sweep/manifest.hpp>
 
 #include <unistd.h>
 

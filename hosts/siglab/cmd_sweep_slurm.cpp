@@ -6,9 +6,9 @@
 #include "commands.hpp"
 #include "sweep_expand.hpp"
 
-#include "sweep/local_runner.hpp"
-#include "sweep/manifest.hpp"
-#include "sweep/slurm_script.hpp"
+#include <siglab/sweep/local_runner.hpp>
+#include <siglab/sweep/manifest.hpp>
+#include <siglab/sweep/slurm_script.hpp>
 
 #include <filesystem>
 #include <fstream>

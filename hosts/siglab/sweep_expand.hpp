@@ -2,7 +2,7 @@
 // base's algorithm or generator settings that cells naming another component do not get).
 #pragma once
 
-#include "sweep/sweep_file.hpp"
+#include <siglab/sweep/sweep_file.hpp>
 
 #include <iostream>
 #include <string>

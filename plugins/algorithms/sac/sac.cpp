@@ -4,7 +4,6 @@
 
 #include <siglab/nn/checkpoint.hpp>
 #include <siglab/nn/param_ops.hpp>
-#include <siglab/rl/targets.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +14,6 @@ namespace siglab::algorithms {
 
 using nn::ConstMatMap;
 using nn::MatMap;
-using sdk::Error;
 
 namespace {
 constexpr auto kSacSchema = join_literals(R"json({
@@ -34,10 +32,6 @@ constexpr auto kSacSchema = join_literals(R"json({
 }  // namespace
 
 const char* const Sac::config_schema = kSacSchema.data();
-
-namespace {
-std::span<const float> column(const float* p, uint32_t n) { return {p, n}; }
-}  // namespace
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) { return read(sdk::ConfigReader(j, "sac", Sac::config_schema)); }
 
@@ -63,8 +57,7 @@ Sac::Sac(const sdk::Context& ctx)
           static_cast<int>(ctx.env_spec().act_dim), ctx.seed(), ctx.host()) {}
 
 Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const siglab_host* host)
-    : config_(config), obs_dim_(obs_dim), act_dim_(act_dim), host_(host), rng_(seed) {
-  if (obs_dim <= 0 || act_dim <= 0) throw Error(SIGLAB_E_INVALID_ARGUMENT, "sac: obs_dim and act_dim must be > 0");
+    : ActorCriticBase(config, obs_dim, act_dim, seed, host, name) {
   target_entropy_ = config.target_entropy.value_or(-static_cast<float>(act_dim));
   actor_ = nn::Mlp(nn::MlpSpec{obs_dim, config.hidden, 2 * act_dim, nn::Activation::relu, nn::Activation::identity});
   actor_.init(config.actor_init, rng_);
@@ -76,8 +69,6 @@ Sac::Sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed, const
   alpha_ = config.alpha;
 }
 
-sdk::AlgorithmInfo Sac::info() const { return actor_critic_info(config_, 1); }
-
 void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
   const int cols = static_cast<int>(n);
   const ConstMatMap head = actor_.forward(act_ws_, nn::batch_view(obs, obs_dim_, cols));
@@ -88,10 +79,6 @@ void Sac::act(const float* obs, uint32_t n, bool deterministic, float* act) {
     act_head_.sample(head, rng_);
     out = act_head_.action();
   }
-}
-
-void Sac::check_batch(const siglab_batch& b) const {
-  check_actor_critic_batch(b, obs_dim_, act_dim_, info().seq_len, config_.mcac, name_of());
 }
 
 ConstMatMap Sac::first_steps(const float* rows, int dim, const siglab_batch& b) {
@@ -122,10 +109,7 @@ void Sac::soft_values(ConstMatMap next_obs) {
 void Sac::compute_target(const siglab_batch& b) {
   const int n = static_cast<int>(b.n);
   soft_values(nn::batch_view(b.next_obs, obs_dim_, n));
-  y_.resize(1, n);
-  rl::critic_target(column(b.reward, b.n), column(b.mask, b.n), {next_value_.data(), b.n},
-                    config_.mcac ? column(b.mc_return, b.n) : std::span<const float>{},
-                    rl::TargetOptions{config_.gamma, config_.mcac}, {y_.data(), b.n});
+  td_target(b, next_value_.data());
 }
 
 double Sac::critic_penalty(const siglab_batch& /*batch*/) { return 0.0; }
@@ -162,14 +146,13 @@ void Sac::update(const siglab_batch& b, const siglab_batch* /*demos*/, int64_t /
 
   const CriticLoss c = critic_loss(b);
   const double penalty = critic_penalty(b);
-  if (!std::isfinite(c.loss) || !std::isfinite(penalty))
-    throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": critic loss diverged (NaN/Inf)");
+  require_finite_loss(c.loss, "critic");
+  require_finite_loss(penalty, "critic");
   critics_.step(config_.critic_grad_clip);
 
   const ActorLoss a = actor_loss(b);
-  if (!std::isfinite(a.loss)) throw Error(SIGLAB_E_NUMERIC, std::string(name_of()) + ": actor loss diverged (NaN/Inf)");
-  if (config_.actor_grad_clip > 0) nn::clip_grad_norm({actor_.grads()}, config_.actor_grad_clip);
-  actor_opt_.step(actor_.params(), actor_.grads());
+  require_finite_loss(a.loss, "actor");
+  step_actor();
 
   double alpha_loss = 0.0;
   if (config_.auto_alpha) {

@@ -6,8 +6,8 @@
 #include "process.hpp"
 #include "synthetic_db.hpp"
 
-#include "report/report.hpp"
-#include "report/stats.hpp"
+#include <siglab/report/report.hpp>
+#include <siglab/report/stats.hpp>
 
 using namespace siglab;
 

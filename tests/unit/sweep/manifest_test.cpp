@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "process.hpp"
-#include "run/json_schema.hpp"
-#include "sweep/manifest.hpp"
+#include <siglab/run/json_schema.hpp>
+#include <siglab/sweep/manifest.hpp>
 
 #include <fstream>
 

@@ -2,11 +2,11 @@
 // interaction schedule and evaluation; it writes every row through the run's RunWriter.
 #pragma once
 
-#include "db/experiment_db.hpp"
-#include "run/checkpoint.hpp"
-#include "plugin/instances.hpp"
-#include "run/metrics.hpp"
-#include "run/run_config.hpp"
+#include <siglab/db/experiment_db.hpp>
+#include <siglab/run/checkpoint.hpp>
+#include <siglab/plugin/instances.hpp>
+#include <siglab/run/metrics.hpp>
+#include <siglab/run/run_config.hpp>
 
 #include <atomic>
 #include <functional>
