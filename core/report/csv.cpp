@@ -30,36 +30,41 @@ std::string file_stem(const std::string& id) {
 
 }  // namespace
 
-std::vector<std::string> write_figures(const Report& r, const std::string& dir) {
+namespace {
+
+// One file per item in dir: <safe stem of its id><ext>, its body written by `write`. Returns the
+// paths; a file that cannot be written is an error naming it.
+template <class Item, class Write>
+std::vector<std::string> write_each(const std::vector<Item>& items, const std::string& dir, const char* ext,
+                                    Write write) {
   std::filesystem::create_directories(dir);
   std::vector<std::string> written;
-  for (const auto& f : r.figures) {
-    // Group labels hold spaces, '+' and parentheses: the file stem keeps letters, digits, _ - . only.
-    const std::string path = (std::filesystem::path(dir) / (file_stem(f.id) + ".svg")).string();
+  for (const auto& item : items) {
+    // Ids hold experiment and group names (spaces, '+', '/'): the stem keeps letters, digits, _ - .
+    const std::string path = (std::filesystem::path(dir) / (file_stem(item.id) + ext)).string();
     std::ofstream out(path, std::ios::binary);
-    out << f.svg;
+    write(out, item);
     if (!out) throw std::runtime_error(path + ": cannot write");
     written.push_back(path);
   }
   return written;
 }
 
+}  // namespace
+
+std::vector<std::string> write_figures(const Report& r, const std::string& dir) {
+  return write_each(r.figures, dir, ".svg", [](std::ostream& out, const Figure& f) { out << f.svg; });
+}
+
 std::vector<std::string> write_csv(const Report& r, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  std::vector<std::string> written;
-  for (const auto& t : r.tables) {
-    const std::string path = (std::filesystem::path(dir) / (file_stem(t.id) + ".csv")).string();
-    std::ofstream out(path, std::ios::binary);
+  return write_each(r.tables, dir, ".csv", [](std::ostream& out, const Table& t) {
     for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << quoted(t.columns[c]);
     out << "\n";
     for (const auto& row : t.rows) {
       for (size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << quoted(row[c].csv_text());
       out << "\n";
     }
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    written.push_back(path);
-  }
-  return written;
+  });
 }
 
 }  // namespace siglab::report
