@@ -7,7 +7,6 @@
 #include <siglab/report/sections.hpp>
 #include <siglab/report/stats.hpp>
 
-#include <algorithm>
 #include <cmath>
 
 namespace siglab::report {

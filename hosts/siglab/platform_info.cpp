@@ -23,8 +23,9 @@ std::string cpuinfo_field(const std::string& key) {
     if (line.empty()) break;  // the end of the first processor's block
     const auto colon = line.find(':');
     if (colon == std::string::npos) continue;
+    // The name is padded with tabs before the colon ("model name\t: ...").
     const auto name_end = line.find_last_not_of(" \t", colon - 1);
-    if (name_end == std::string::npos || line.compare(0, name_end + 1, key) != 0 || name_end + 1 != key.size()) continue;
+    if (name_end == std::string::npos || line.substr(0, name_end + 1) != key) continue;
     const auto start = line.find_first_not_of(" \t", colon + 1);
     return start == std::string::npos ? "" : line.substr(start);
   }
