@@ -22,6 +22,11 @@ void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
   add_bias_activate(y, bias(params), act);
 }
 
+void Dense::affine(const float* params, ConstMatMap x, MatMap y) const {
+  y.noalias() = weight(params) * x;
+  y.colwise() += bias(params);
+}
+
 void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
                      MatMap* dx) const {
   if (mode == GradMode::overwrite) {

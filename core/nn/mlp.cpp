@@ -47,9 +47,11 @@ std::size_t Mlp::macs_per_sample() const {
 void Mlp::prepare(MlpWorkspace& ws, int n) const {
   ws.out.resize(layers_.size());
   ws.grad.resize(layers_.size());
+  ws.pre.resize(layers_.size());
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     ws.out[l].resize(layers_[l].out, n);
     ws.grad[l].resize(layers_[l].out, n);
+    if (needs_pre_activation(layers_[l].act)) ws.pre[l].resize(layers_[l].out, n);
   }
   ws.n = n;
 }
@@ -63,9 +65,20 @@ ConstMatMap Mlp::forward(MlpWorkspace& ws, ConstMatMap x) const {
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Tensor* prev = l == 0 ? nullptr : &ws.out[l - 1];
     const ConstMatMap input = prev ? prev->map() : x;
-    layers_[l].forward(params_.data(), input, ws.out[l].map());
+    if (needs_pre_activation(layers_[l].act)) {
+      layers_[l].affine(params_.data(), input, ws.pre[l].map());
+      ws.out[l].map() = ws.pre[l].cmap();
+      silu_in_place(ws.out[l].map());
+    } else {
+      layers_[l].forward(params_.data(), input, ws.out[l].map());
+    }
   }
   return static_cast<const Tensor&>(ws.out.back()).map();
+}
+
+void Mlp::derivative(MlpWorkspace& ws, std::size_t l) const {
+  if (needs_pre_activation(layers_[l].act)) times_silu_derivative(ws.grad[l].map(), ws.pre[l].cmap());
+  else times_derivative(ws.grad[l].map(), ws.out[l].cmap(), layers_[l].act);
 }
 
 void Mlp::backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx) {
@@ -76,14 +89,14 @@ void Mlp::backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx) 
     throw std::invalid_argument("Mlp::backward: dx has the wrong shape");
   const ConstMatMap x = map_of(ws.x, spec_.in, ws.n, ws.x_ld);
   ws.grad[last].map() = dy;
-  times_derivative(ws.grad[last].map(), ws.out[last].cmap(), layers_[last].act);
+  derivative(ws, last);
   for (std::size_t l = last + 1; l-- > 0;) {
     const ConstMatMap input = l == 0 ? x : ws.out[l - 1].cmap();
     const ConstMatMap g = ws.grad[l].cmap();
     if (l > 0) {
       MatMap prev_grad = ws.grad[l - 1].map();
       layers_[l].backward(params_.data(), input, g, grads_.data(), mode, &prev_grad);
-      times_derivative(prev_grad, ws.out[l - 1].cmap(), layers_[l - 1].act);
+      derivative(ws, l - 1);
     } else {
       layers_[l].backward(params_.data(), input, g, grads_.data(), mode, dx);
     }

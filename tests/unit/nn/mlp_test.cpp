@@ -6,6 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <stdexcept>
+
 using namespace siglab;
 using nn::Activation;
 
@@ -61,6 +64,22 @@ void check_all(Fixture& f, std::size_t stride = 1, test::GradCheck opt = {}) {
 TEST_CASE("Mlp tanh: parameter and input gradients match central differences", "[nn][mlp]") {
   Fixture f(nn::MlpSpec{3, {20, 17}, 2, Activation::tanh, Activation::identity}, 5);
   check_all(f);
+}
+
+TEST_CASE("Mlp SiLU (MBPO's swish): parameter and input gradients match central differences", "[nn][mlp]") {
+  Fixture f(nn::MlpSpec{5, {12, 9, 7}, 4, Activation::silu, Activation::identity}, 6);
+  check_all(f);
+}
+
+TEST_CASE("SiLU's forward is x sigmoid(x); Dense alone computes it, its derivative needs the pre-activation", "[nn][mlp]") {
+  nn::Tensor y(3, 1);
+  const float xs[3] = {-2.0f, 0.0f, 1.5f};
+  for (int i = 0; i < 3; ++i) y.map()(i, 0) = xs[i];
+  nn::silu_in_place(y.map());
+  for (int i = 0; i < 3; ++i) CHECK(y.map()(i, 0) == Approx(xs[i] / (1.0 + std::exp(-double(xs[i])))).epsilon(1e-6));
+  nn::Tensor g(3, 1);
+  CHECK_THROWS_AS(nn::times_derivative(g.map(), y.cmap(), Activation::silu), std::logic_error);
+  CHECK(nn::activation_from_string("silu") == Activation::silu);
 }
 
 TEST_CASE("Mlp ReLU with tanh output: gradients match central differences", "[nn][mlp]") {

@@ -36,6 +36,8 @@ struct Dense {
 
   // y (out x n) = act(W x + b); x is (in x n).
   void forward(const float* params, ConstMatMap x, MatMap y) const;
+  // y (out x n) = W x + b, the pre-activation.
+  void affine(const float* params, ConstMatMap x, MatMap y) const;
   // g (out x n) is dL/d(pre-activation) (the caller already applied act'). Writes or adds dW, db
   // into grads per `mode`, and dx = W^T g when dx is given.
   void backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,

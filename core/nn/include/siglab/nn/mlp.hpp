@@ -31,6 +31,7 @@ enum class Init { pytorch_default, xavier_uniform };
 struct MlpWorkspace {
   std::vector<Tensor> out;   // (width_l x n) output of layer l after its activation
   std::vector<Tensor> grad;  // (width_l x n) dL/d(pre-activation) of layer l
+  std::vector<Tensor> pre;   // (width_l x n) pre-activation of layer l, kept only for SiLU layers
   const float* x = nullptr;  // the forward input, which must stay unchanged until backward
   int x_ld = 0;
   int n = 0;
@@ -68,6 +69,8 @@ class Mlp {
 
  private:
   void prepare(MlpWorkspace& ws, int n) const;
+  // ws.grad[l] <- ws.grad[l] * act_l'(.) (from the output, or the kept pre-activation for SiLU).
+  void derivative(MlpWorkspace& ws, std::size_t l) const;
 
   MlpSpec spec_;
   std::vector<Dense> layers_;
