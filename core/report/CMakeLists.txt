@@ -11,6 +11,7 @@ add_library(siglab_report STATIC
   report.cpp
   section_aggregate.cpp
   section_cells.cpp
+  section_generators.cpp
   section_curves.cpp
   section_interaction.cpp
   section_losses.cpp

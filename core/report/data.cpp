@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <limits>
 #include <string_view>
 #include <set>
@@ -173,6 +174,15 @@ void load_timings(const db::Database& db, ReportData& d) {
                            " GROUP BY t.run_id, t.phase",
                    d.experiment);
   while (s.step()) d.timings[s.column_int64(0)][s.column_text(1)] = real_or_nan(s, 2);
+  auto c = prepare(db, std::string("SELECT t.run_id, t.timestep, SUM(t.seconds) FROM timings t ") + kRunFilter +
+                           " GROUP BY t.run_id, t.timestep ORDER BY t.run_id, t.timestep",
+                   d.experiment);
+  while (c.step()) {
+    auto& series = d.timed_seconds[c.column_int64(0)];
+    const double before = series.empty() ? 0.0 : series.back().value;
+    const double add = real_or_nan(c, 2);
+    series.push_back({c.column_int64(1), before + (std::isfinite(add) ? add : 0.0)});
+  }
 }
 
 void load_reduction(const db::Database& db, ReportData& d) {

@@ -17,6 +17,7 @@ Report build_report(const ReportData& d, const Options& o) {
   add_aggregate_section(d, o, r);
   add_runs_section(d, o, r);
   add_cells_section(d, o, r);
+  add_generators_section(d, o, r);
   return r;
 }
 

@@ -96,6 +96,8 @@ struct ReportData {
   std::map<int64_t, std::vector<EvalRound>> evals;    // run_id -> rounds by timestep
   std::map<int64_t, std::map<std::string, std::vector<Point>>> scalars;  // run_id -> LossKey name -> points
   std::map<int64_t, std::map<std::string, double>> timings;  // run_id -> phase -> total seconds
+  // run_id -> seconds in all timed phases up to each logged timestep (cumulative, in order)
+  std::map<int64_t, std::vector<Point>> timed_seconds;
   std::vector<ReductionRow> reduction;
   std::vector<SwitchAblationRow> switch_ablation;
 };

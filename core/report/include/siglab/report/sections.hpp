@@ -14,6 +14,7 @@ void add_interaction_section(const ReportData& d, const Options& o, Report& r); 
 void add_aggregate_section(const ReportData& d, const Options& o, Report& r);    // 4. IQM, profiles
 void add_runs_section(const ReportData& d, const Options& o, Report& r);         // 5. runs, configs, time
 void add_cells_section(const ReportData& d, const Options& o, Report& r);        // 6. per cell and per run
+void add_generators_section(const ReportData& d, const Options& o, Report& r);   // 7. generators head to head
 
 // The plot's SVG, also kept in r.figures for --figures as <name>.svg ("success-lift"; plot ids are
 // numbered for the page and would not say what a file shows).

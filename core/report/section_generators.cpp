@@ -1,0 +1,109 @@
+// Section 7: generators head to head. For every task whose finished runs used more than one
+// generator (counting none), evaluation success against real env steps and against the seconds
+// the runs spent in their timed phases (timings: env, generator training, imagination, policy
+// updates, evaluation). A generator that does more work per env step (MBPO: a retrained ensemble,
+// 100k rollouts, 20 updates) can win on the first axis and lose on the second.
+#include <siglab/report/curves.hpp>
+#include <siglab/report/groups.hpp>
+#include <siglab/report/sections.hpp>
+#include <siglab/report/svg.hpp>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+namespace siglab::report {
+namespace {
+
+constexpr int kWidth = 600, kHeight = 340;
+
+// Seconds a run had spent in its timed phases by timestep t: the cumulative total of the last
+// log period that ended at or before t (NaN when none had).
+double seconds_at(const std::vector<Point>& cumulative, int64_t t) {
+  double s = std::numeric_limits<double>::quiet_NaN();
+  for (const Point& p : cumulative) {
+    if (p.timestep > t) break;
+    s = p.value;
+  }
+  return s;
+}
+
+// The aggregated mean at timestep t (NaN where no run had a finite value there).
+double mean_at(const SeriesStats& s, double t) {
+  for (size_t j = 0; j < s.t.size(); ++j)
+    if (s.t[j] == t) return s.mean[j];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+void add_generators_section(const ReportData& d, const Options& o, Report& r) {
+  Section sec{"generators", "Generators head to head", {}};
+  Table csv{"generators", "Generators head to head",
+            "per evaluation timestep: mean over the group's finished runs of env steps, timed seconds and success",
+            {"env", "group", "timestep", "n", "env_steps", "seconds", "success_mean", "success_stderr"},
+            {}};
+  sec.body += "<p>Tasks whose finished runs used more than one generator (or none beside one). Left: evaluation "
+              "success against real env steps; right: against the seconds spent in the timed phases (the "
+              "<code>timings</code> table; one thread per run, so wall seconds are CPU seconds on an idle "
+              "machine), each point at the mean over seeds of both coordinates at one evaluation timestep. "
+              "Smoothing: " + smoothing_text(o) + ".</p>\n";
+  int plot = 0;
+  for (const auto& env : envs(d)) {
+    const auto groups = runs_by_group(d, env, true);
+    std::set<std::string> generators;
+    for (const auto& [key, runs] : groups) generators.insert(key.generator);
+    if (generators.size() < 2) continue;
+    const std::string id = std::to_string(plot++);
+    Plot by_steps{"h2h-steps-" + id, env + ": success against env steps", "env steps", "success rate", {{-0.02, 1.02}}, 0.0};
+    Plot by_seconds{"h2h-seconds-" + id, env + ": success against timed seconds", "seconds (timed phases)",
+                    "success rate", {{-0.02, 1.02}}, 0.0};
+    size_t color = 0;
+    for (const auto& [key, runs] : groups) {
+      const char* c = palette(color++);
+      const std::string name = label(d, key);
+      std::vector<std::vector<Point>> success, steps, seconds;
+      for (const auto* run : runs) {
+        auto& su = success.emplace_back();
+        auto& st = steps.emplace_back();
+        auto& se = seconds.emplace_back();
+        const auto ev = d.evals.find(run->run_id);
+        if (ev == d.evals.end()) continue;
+        const auto ts = d.timed_seconds.find(run->run_id);
+        for (const EvalRound& e : ev->second) {
+          su.push_back({e.timestep, e.success_rate});
+          st.push_back({e.timestep, double(e.env_steps)});
+          se.push_back({e.timestep, ts == d.timed_seconds.end() ? std::numeric_limits<double>::quiet_NaN()
+                                                                 : seconds_at(ts->second, e.timestep)});
+        }
+      }
+      const SeriesStats s = aggregate(success, o.smooth), k = aggregate(steps, 0.0), sec_s = aggregate(seconds, 0.0);
+      const std::string legend = name + " (n=" + std::to_string(runs.size()) + ")";
+      // Points whose x is unknown (seconds before the first log period ended) are left out.
+      Line ls{.label = legend, .color = c}, lt{.label = legend, .color = c};
+      for (size_t i = 0; i < s.t.size(); ++i) {
+        const double x_steps = mean_at(k, s.t[i]), x_seconds = mean_at(sec_s, s.t[i]);
+        csv.rows.push_back({Cell::str(env), Cell::str(name), Cell::num(s.t[i]), Cell::num(s.n[i]), Cell::num(x_steps, 1),
+                            Cell::num(x_seconds, 2), Cell::num(s.mean[i], 4), Cell::num(s.se[i], 4)});
+        for (auto [line, x] : {std::pair{&ls, x_steps}, std::pair{&lt, x_seconds}}) {
+          if (!std::isfinite(x)) continue;
+          line->x.push_back(x);
+          line->y.push_back(s.mean[i]);
+          line->lo.push_back(s.lo[i]);
+          line->hi.push_back(s.hi[i]);
+        }
+      }
+      by_steps.lines.push_back(std::move(ls));
+      by_seconds.lines.push_back(std::move(lt));
+    }
+    sec.body += "<h3>" + escape(env) + "</h3>\n<div class=\"figs\">\n" +
+                figure(r, by_steps, kWidth, kHeight, "h2h-steps-" + env) +
+                figure(r, by_seconds, kWidth, kHeight, "h2h-seconds-" + env) + "</div>\n";
+  }
+  if (plot == 0) sec.body += "<p class=\"empty\">No task has finished runs with more than one generator.</p>\n";
+  r.tables.push_back(std::move(csv));
+  r.sections.push_back(std::move(sec));
+}
+
+}  // namespace siglab::report
