@@ -8,6 +8,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <string>
 
 namespace siglab::rl {
 
@@ -103,6 +104,48 @@ void ReplayBuffer::protect_stored() {
     throw std::logic_error("replay buffer: protect_stored after the ring wrapped");
   protected_ = size_;
   head_ = protected_ == capacity_ ? protected_ : size_;
+}
+
+void ReplayBuffer::copy_slot(size_t from, ReplayBuffer& to, size_t slot) const {
+  std::memcpy(&to.obs_[slot * obs_dim_], &obs_[from * obs_dim_], obs_dim_ * sizeof(float));
+  std::memcpy(&to.next_obs_[slot * obs_dim_], &next_obs_[from * obs_dim_], obs_dim_ * sizeof(float));
+  std::memcpy(&to.act_[slot * act_dim_], &act_[from * act_dim_], act_dim_ * sizeof(float));
+  to.reward_[slot] = reward_[from];
+  to.mask_[slot] = mask_[from];
+  to.mc_return_[slot] = mc_return_[from];
+  to.is_demo_[slot] = is_demo_[from];
+  to.is_imagined_[slot] = is_imagined_[from];
+  to.episode_[slot] = episode_[from];
+}
+
+void ReplayBuffer::set_capacity(size_t capacity) {
+  if (capacity == 0) throw std::invalid_argument("replay buffer capacity must be > 0");
+  if (capacity < protected_)
+    throw std::invalid_argument("replay buffer: capacity " + std::to_string(capacity) + " is below the " +
+                                std::to_string(protected_) + " protected demonstrations it holds");
+  if (capacity == capacity_) return;
+  // The kept steps laid out oldest first: the prefix in place, then the newest of the ring.
+  ReplayBuffer next(obs_dim_, act_dim_, capacity);
+  const size_t keep_ring = std::min(size_ - protected_, capacity - protected_);
+  const size_t first_age = size_ - keep_ring;  // the oldest ring step kept
+  constexpr size_t kGone = std::numeric_limits<size_t>::max();
+  std::vector<size_t> new_slot(capacity_, kGone);
+  for (size_t age = 0; age < size_; ++age) {
+    if (age >= protected_ && age < first_age) continue;
+    const size_t to = age < protected_ ? age : protected_ + (age - first_age);
+    copy_slot(slot_of_age(age), next, to);
+    new_slot[slot_of_age(age)] = to;
+  }
+  next.protected_ = protected_;
+  next.size_ = protected_ + keep_ring;
+  next.head_ = next.size_ < capacity ? next.size_ : protected_;  // full: the oldest ring slot is next
+  next.episode_counter_ = episode_counter_;
+  // Slots of the open episode that are gone (or already held another episode) drop out of it.
+  for (size_t s : open_episode_)
+    if (new_slot[s] != kGone && episode_[s] == episode_counter_) next.open_episode_.push_back(new_slot[s]);
+  for (size_t s : demo_slots_)
+    if (new_slot[s] != kGone && is_demo_[s]) next.demo_slots_.push_back(new_slot[s]);
+  *this = std::move(next);
 }
 
 size_t ReplayBuffer::bytes_allocated() const {
@@ -247,6 +290,13 @@ uint32_t ReplayBuffer::sample_distinct_into(sdk::Rng& rng, uint32_t n, BatchStor
   }
   for (size_t i = 0; i < m; ++i) copy_row(slot_of_age(ages[i]), out, first + uint32_t(i), true);
   return uint32_t(m);
+}
+
+void ReplayBuffer::read_into(size_t first, uint32_t n, BatchStorage& out, uint32_t row) const {
+  if (first > size_ || n > size_ - first)
+    throw std::out_of_range("replay buffer: read of " + std::to_string(n) + " transitions from " + std::to_string(first) +
+                            " past the " + std::to_string(size_) + " stored");
+  for (uint32_t i = 0; i < n; ++i) copy_row(slot_of_age(first + i), out, row + i, true);
 }
 
 void ReplayBuffer::sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const {

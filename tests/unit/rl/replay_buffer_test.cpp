@@ -2,6 +2,8 @@
 // terminals and episode boundaries, and memory close to what its floats cost.
 #include <catch2/catch.hpp>
 
+#include "episodes.hpp"
+
 #include <siglab/rl/replay_buffer.hpp>
 
 #include <cmath>
@@ -9,18 +11,7 @@
 
 using siglab::rl::BatchStorage;
 using siglab::rl::ReplayBuffer;
-
-namespace {
-// Adds an episode whose obs/next_obs/rewards encode (episode, step) so samples can be traced.
-void add_episode(ReplayBuffer& b, int episode, int length, bool terminal, bool demo = false) {
-  for (int s = 0; s < length; ++s) {
-    const float o = float(episode * 100 + s), no = o + 1, a = 0.5f;
-    const bool last = s == length - 1;
-    b.add(&o, &a, float(-1), &no, last && terminal ? 0.0f : 1.0f, demo, false);
-  }
-  b.end_episode(terminal, 0.9);
-}
-}  // namespace
+using siglab::test::add_episode;
 
 TEST_CASE("MC returns are filled when an episode ends and only then", "[replay]") {
   ReplayBuffer b(1, 1, 10);

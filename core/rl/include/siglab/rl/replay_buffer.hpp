@@ -45,6 +45,12 @@ class ReplayBuffer {
   // Everything stored so far stays for good; the ring continues after it. Call once, before any
   // eviction (the trainer does it right after collecting demonstrations).
   void protect_stored();
+  // A new capacity that keeps the newest transitions: the protected prefix stays whole, the ring
+  // keeps its most recent min(ring size, capacity - protected) steps in their order, with their
+  // episodes (windows still end where they did) and the episode in progress. The buffer then
+  // fills on from where it stands. Throws std::invalid_argument for a capacity below the protected
+  // prefix (demonstrations are never evicted) or 0; keeps its contents when anything throws.
+  void set_capacity(size_t capacity);
 
   size_t size() const { return size_; }
   size_t capacity() const { return capacity_; }
@@ -66,6 +72,10 @@ class ReplayBuffer {
   // min(n, size()) different transitions (seq_len 1) into rows [first, ...) of out, uniformly
   // without replacement (Floyd's algorithm); returns how many. Requires size() > 0.
   uint32_t sample_distinct_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const;
+  // Rows [row, row + n) of out (already resized, seq_len 1) get the stored transitions of ages
+  // [first, first + n) in insertion order (age 0: the oldest still stored, demonstrations first).
+  // Throws std::out_of_range when first + n > size().
+  void read_into(size_t first, uint32_t n, BatchStorage& out, uint32_t row) const;
   // Uniform samples among demonstration transitions only (seq_len 1). Requires demo_count() > 0.
   void sample_demos_into(sdk::Rng& rng, uint32_t n, BatchStorage& out, uint32_t first) const;
 
@@ -73,6 +83,7 @@ class ReplayBuffer {
   size_t slot_of_age(size_t age) const;  // 0 = oldest stored
   size_t next_slot(size_t slot) const;
   void copy_row(size_t slot, BatchStorage& out, uint32_t row, bool valid) const;
+  void copy_slot(size_t from, ReplayBuffer& to, size_t slot) const;  // every per-slot array
 
   uint32_t obs_dim_, act_dim_;
   size_t capacity_;
