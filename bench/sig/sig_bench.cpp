@@ -67,7 +67,8 @@ struct SacPolicy {
             [](void* c, const float* obs, uint32_t n, uint32_t, int32_t det, float* act, uint32_t) -> siglab_status {
               static_cast<SacPolicy*>(c)->sac->act(obs, n, det != 0, act);
               return SIGLAB_OK;
-            }};
+            },
+            nullptr};
   }
 };
 
@@ -77,7 +78,8 @@ struct CountingSink {
     return {sizeof(siglab_transition_sink), this, [](void* c, const siglab_batch* t) -> siglab_status {
               static_cast<CountingSink*>(c)->rows += t->n;
               return SIGLAB_OK;
-            }};
+            },
+            nullptr};
   }
 };
 

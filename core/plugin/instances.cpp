@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <utility>
 
@@ -219,11 +220,19 @@ void GeneratorInstance::train(const siglab_sampler& real, int64_t timestep) {
   check(api()->train(handle_, &real, timestep), "train");
 }
 
+siglab_advice advice_as_read(siglab_advice a, uint32_t plugin_abi_version) {
+  const bool v13 = SIGLAB_ABI_MINOR(plugin_abi_version) >= 3;
+  auto covers = [&](size_t offset, size_t size) { return v13 && a.struct_size >= offset + size; };
+  if (!covers(offsetof(siglab_advice, imagined_capacity), sizeof(a.imagined_capacity))) a.imagined_capacity = 0;
+  if (!covers(offsetof(siglab_advice, updates_per_step), sizeof(a.updates_per_step))) a.updates_per_step = 0;
+  return a;
+}
+
 siglab_advice GeneratorInstance::advise(int64_t timestep) {
   siglab_advice a{};
   a.struct_size = sizeof(a);
   check(api()->advise(handle_, timestep, &a), "advise");
-  return a;
+  return advice_as_read(a, api()->abi_version);
 }
 
 void GeneratorInstance::imagine(const siglab_sampler& starts, const siglab_policy& policy,

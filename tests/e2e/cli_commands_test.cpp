@@ -15,7 +15,7 @@ TEST_CASE("siglab plugins lists the built-ins and shows refused libraries with t
   CHECK_THAT(r.out, Catch::Contains("env        pendulum"));
   CHECK_THAT(r.out, Catch::Contains("algorithm  random"));
   CHECK_THAT(r.out, Catch::Contains("refused: "));
-  CHECK_THAT(r.out, Catch::Contains("ABI version 2.0, this siglab needs 1.x (it is 1.2)"));
+  CHECK_THAT(r.out, Catch::Contains("ABI version 2.0, this siglab needs 1.x (it is 1.3)"));
 }
 
 TEST_CASE("siglab plugins says on stderr that libraries were refused, and --strict exits 2", "[e2e]") {

@@ -35,12 +35,12 @@ TEST_CASE("the built-in plugins load with their components", "[loader]") {
 
 TEST_CASE("a plugin of a newer ABI major is refused, saying which versions", "[loader]") {
   const std::string why = refusal("abi_too_new");
-  CHECK_THAT(why, Catch::Contains("fixture_abi_too_new.so: the plugin descriptor has ABI version 2.0, this siglab needs 1.x (it is 1.2)"));
+  CHECK_THAT(why, Catch::Contains("fixture_abi_too_new.so: the plugin descriptor has ABI version 2.0, this siglab needs 1.x (it is 1.3)"));
   CHECK_THAT(why, Catch::Contains("upgrade siglab"));
 }
 
 TEST_CASE("a plugin of an older ABI major is refused", "[loader]") {
-  CHECK_THAT(refusal("abi_too_old"), Catch::Contains("ABI version 0.3, this siglab needs 1.x (it is 1.2) (the plugin is older: rebuild it)"));
+  CHECK_THAT(refusal("abi_too_old"), Catch::Contains("ABI version 0.3, this siglab needs 1.x (it is 1.3) (the plugin is older: rebuild it)"));
 }
 
 TEST_CASE("a library without the entry symbol is refused before any of its code runs", "[loader]") {
@@ -58,11 +58,11 @@ TEST_CASE("a file that is not a shared library at all is refused", "[loader]") {
 
 TEST_CASE("a function table smaller than the ABI needs is refused", "[loader]") {
   CHECK_THAT(refusal("table_too_small"),
-             Catch::Contains("component 'short-env''s env table is 8 bytes, ABI 1.2 needs at least"));
+             Catch::Contains("component 'short-env''s env table is 8 bytes, ABI 1.3 needs at least"));
 }
 
 TEST_CASE("a plugin that declines the host's ABI is refused", "[loader]") {
-  CHECK_THAT(refusal("declines_host"), Catch::Contains("the plugin declined this siglab's ABI version 1.2"));
+  CHECK_THAT(refusal("declines_host"), Catch::Contains("the plugin declined this siglab's ABI version 1.3"));
 }
 
 TEST_CASE("a duplicate component name is refused, naming the library that has it", "[loader]") {

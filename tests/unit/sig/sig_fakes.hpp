@@ -66,7 +66,7 @@ struct FakeReplay {
               return SIGLAB_OK;
             },
             [](void* c) -> uint64_t { return static_cast<FakeReplay*>(c)->size(); },
-            nullptr};  // no sample_distinct, as a 1.1 host: the SDK falls back to sample
+            nullptr, nullptr, nullptr};  // no sample_distinct, as a 1.1 host: the SDK falls back to sample
   }
 };
 
@@ -82,7 +82,8 @@ struct ConstantPolicy {
               for (uint32_t i = 0; i < n; ++i)
                 for (uint32_t d = 0; d < act_dim; ++d) act[i * act_dim + d] = p->action[d];
               return SIGLAB_OK;
-            }};
+            },
+            nullptr};
   }
 };
 
@@ -101,7 +102,8 @@ struct RecordingSink {
               r.mask.assign(t->mask, t->mask + t->n);
               static_cast<RecordingSink*>(c)->trajectories.push_back(std::move(r));
               return SIGLAB_OK;
-            }};
+            },
+            nullptr};
   }
 };
 

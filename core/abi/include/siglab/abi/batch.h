@@ -45,6 +45,13 @@ typedef struct siglab_sampler {
    * min(n, size) of them when the buffer holds fewer. May be NULL (a 1.1 host): callers then fall
    * back to sample. */
   siglab_status (*sample_distinct)(void* context, uint32_t n, siglab_batch* out);
+  /* ABI 1.3: n stored transitions in insertion order, first = 0 the oldest still stored; first + n
+   * <= size, else SIGLAB_E_INVALID_ARGUMENT (n = 0 too). A generator reads its most recent part with
+   * first = size - n (a holdout of recent data). Pointers as for sample. May be NULL (older host). */
+  siglab_status (*read)(void* context, uint64_t first, uint32_t n, siglab_batch* out);
+  /* ABI 1.3: why the last call of this sampler failed, or NULL (it succeeded, or no call yet). The
+   * string stays valid until the next call of this sampler. */
+  const char* (*last_error)(void* context);
 } siglab_sampler;
 
 /* Host callback: the algorithm's current policy, for generators that roll it out in a model.
@@ -55,6 +62,9 @@ typedef struct siglab_policy {
   void* context;
   siglab_status (*act)(void* context, const float* obs, uint32_t n, uint32_t obs_dim,
                        int32_t deterministic, float* act_out, uint32_t act_dim);
+  /* ABI 1.3: why the last act call failed (the algorithm's own message), or NULL. Valid until the
+   * next call of this policy. */
+  const char* (*last_error)(void* context);
 } siglab_policy;
 
 /* Host callback: receives generated transitions. Each append call is one trajectory in time order
@@ -64,6 +74,9 @@ typedef struct siglab_transition_sink {
   uint32_t struct_size;
   void* context;
   siglab_status (*append)(void* context, const siglab_batch* trajectory);
+  /* ABI 1.3: why the last append was refused ("imagined transition 3 of 5 has a non-finite
+   * reward"), or NULL. Valid until the next call of this sink. */
+  const char* (*last_error)(void* context);
 } siglab_transition_sink;
 
 #ifdef __cplusplus

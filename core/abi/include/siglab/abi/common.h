@@ -28,7 +28,7 @@ extern "C" {
 /* ABI version: major breaks (the host refuses a different major), minor appends fields/functions.
  * Encoded as (major << 16) | minor in every abi_version field. */
 #define SIGLAB_ABI_VERSION_MAJOR 1u
-#define SIGLAB_ABI_VERSION_MINOR 2u
+#define SIGLAB_ABI_VERSION_MINOR 3u
 #define SIGLAB_ABI_VERSION ((SIGLAB_ABI_VERSION_MAJOR << 16) | SIGLAB_ABI_VERSION_MINOR)
 #define SIGLAB_ABI_MAJOR(v) ((uint32_t)(v) >> 16)
 #define SIGLAB_ABI_MINOR(v) ((uint32_t)(v)&0xffffu)
@@ -75,6 +75,10 @@ typedef struct siglab_host {
   /* Records an event at the current timestep (events table): kind [a-z0-9_], payload a JSON
    * object or NULL. For rare facts (a generator's l0, a schedule change), not per-step data. */
   void (*report_event)(void* context, const char* kind, const char* payload_json);
+  /* ABI 1.3: environment steps taken so far in this run (differs from the timestep once interaction
+   * is reduced), restored with the run on a resume; -1 while the host has no run to count. NULL in
+   * older hosts. */
+  int64_t (*env_steps)(void* context);
 } siglab_host;
 
 /* What the environment says about itself. Filled by env.get_spec; the algorithm and generator

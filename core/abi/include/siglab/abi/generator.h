@@ -13,7 +13,10 @@
 extern "C" {
 #endif
 
-/* The generator's advice for the current timestep. Filled up to the caller's struct_size. */
+/* The generator's advice for the current timestep. Filled up to the caller's struct_size: the host
+ * zeroes the whole struct and sets struct_size to its own size before the call, and takes an ABI
+ * 1.3 field only from a generator whose table declares minor 3 or later and whose returned
+ * struct_size covers the field; otherwise the field reads 0 (the host's default). */
 typedef struct siglab_advice {
   uint32_t struct_size;
   uint32_t horizon;      /* imagined trajectory length it will use now (SIG: H_sig) */
@@ -22,6 +25,10 @@ typedef struct siglab_advice {
   double model_loss;     /* the loss it judges itself by (SIG: L_ssg); NaN if none yet */
   double loss_mean;      /* running mean of model_loss (SIG: mu_t) */
   double loss_std;       /* running standard deviation of model_loss (SIG: sigma_t) */
+  uint64_t imagined_capacity; /* ABI 1.3: transitions the host's imagined buffer keeps from now on
+                                 (the oldest go first); 0 keeps the current capacity */
+  uint32_t updates_per_step;  /* ABI 1.3: policy updates per timestep the host runs while this
+                                 generator is attached; 0 means the host's default (1) */
 } siglab_advice;
 
 typedef struct siglab_generator_api {

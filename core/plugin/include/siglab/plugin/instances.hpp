@@ -75,12 +75,19 @@ class AlgorithmInstance : public Instance {
   siglab_algorithm_info info_{};
 };
 
+// The advice as the host takes it from a generator whose table declares plugin_abi_version: an
+// ABI 1.3 field (imagined_capacity, updates_per_step) counts only when that version's minor is 3 or
+// later and the returned struct_size covers the field; otherwise it reads 0, the host's default.
+// The host zeroes the struct and sets struct_size to its own size before advise, so a generator
+// built for 1.1 or 1.2 (the SDK's write_sized stops at its own, shorter struct) leaves them 0.
+siglab_advice advice_as_read(siglab_advice returned, uint32_t plugin_abi_version);
+
 class GeneratorInstance : public Instance {
  public:
   GeneratorInstance(const Component& component, const std::string& config_json, uint64_t seed,
                     const siglab_host* host, const sdk::EnvSpec& spec);
   void train(const siglab_sampler& real, int64_t timestep);
-  siglab_advice advise(int64_t timestep);
+  siglab_advice advise(int64_t timestep);  // read by advice_as_read
   void imagine(const siglab_sampler& starts, const siglab_policy& policy, const siglab_transition_sink& sink,
                int64_t timestep);
 

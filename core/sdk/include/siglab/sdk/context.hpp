@@ -66,6 +66,15 @@ class Host {
         host_->report_event)
       host_->report_event(host_->context, kind, payload_json.c_str());
   }
+  // Environment steps taken so far in this run (ABI 1.3): the timestep counts the trainer's loop,
+  // this the real env's steps, fewer once interaction is reduced. -1 from a host older than 1.3,
+  // without a host, or while the host has no run to count.
+  int64_t env_steps() const {
+    if (host_ && host_->struct_size >= offsetof(siglab_host, env_steps) + sizeof(host_->env_steps) &&
+        host_->env_steps)
+      return host_->env_steps(host_->context);
+    return -1;
+  }
 
  private:
   const siglab_host* host_ = nullptr;

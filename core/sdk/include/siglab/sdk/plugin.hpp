@@ -252,6 +252,8 @@ const siglab_generator_api* generator_table() {
           c.model_loss = a.model_loss;
           c.loss_mean = a.loss_mean;
           c.loss_std = a.loss_std;
+          c.imagined_capacity = a.imagined_capacity;
+          c.updates_per_step = a.updates_per_step;
           write_sized(out, c);
         });
       },

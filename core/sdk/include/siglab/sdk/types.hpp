@@ -129,6 +129,9 @@ struct Advice {
   double model_loss = std::numeric_limits<double>::quiet_NaN();  // NaN: no model loss yet
   double loss_mean = 0.0;
   double loss_std = 0.0;
+  // ABI 1.3 (a host older than 1.3 never sees them: the SDK writes up to the host's struct_size).
+  uint64_t imagined_capacity = 0;  // the imagined buffer's capacity from now on; 0 keeps it
+  uint32_t updates_per_step = 0;   // policy updates per timestep; 0: the host's default (1)
 };
 
 // The naming rules of the ABI (siglab/abi/common.h) for what a plugin reports: a scalar key is 1 to
