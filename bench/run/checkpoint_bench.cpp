@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
           t0 = Clock::now();
         }
       });
+      session.attach(trainer);
       const auto s = trainer.run();
       per_timestep = since(t0) / double(s.timesteps - at_start);
       writer.finish(db::RunStatus::Finished, "", s.env_steps);

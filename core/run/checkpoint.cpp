@@ -149,9 +149,12 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (std::memcmp(cur.take(sizeof kMagic, "magic number"), kMagic, sizeof kMagic) != 0)
     throw CheckpointError(path + ": not a siglab checkpoint (wrong magic number)");
   const auto format = cur.get<uint32_t>("format version");
+  // An older format comes from an older build, which the identity check would refuse anyway: the
+  // build that wrote it resumes it.
   if (format != kCheckpointFormat)
     throw CheckpointError(path + ": checkpoint format version " + std::to_string(format) + "; this build reads version " +
-                          std::to_string(kCheckpointFormat));
+                          std::to_string(kCheckpointFormat) +
+                          (format < kCheckpointFormat ? " (an older siglab wrote it: resume it with that build)" : ""));
   const auto header_len = cur.get<uint64_t>("header length");
   const auto* header_bytes = cur.take(header_len, "header");
   const auto body_len = cur.get<uint64_t>("body length");

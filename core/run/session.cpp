@@ -2,10 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
-#include <unistd.h>
+#include <siglab/run/buffer_memory.hpp>
 
-#include <siglab/rl/replay_buffer.hpp>
+#include <cstdio>
 
 namespace siglab::run {
 
@@ -13,22 +12,11 @@ using nlohmann::json;
 
 namespace {
 
-// The buffers are allocated whole when the run starts: a capacity this machine cannot hold is
-// named here, with its size, instead of ending in std::bad_alloc (or the OOM killer) later.
 void check_buffer_memory(const TrainerConfig& tc, const sdk::EnvSpec& spec) {
-  const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
-  if (!(physical > 0)) return;
-  const double real = rl::ReplayBuffer::bytes_for(spec.obs_dim, spec.act_dim, double(tc.replay_capacity));
-  const double imagined = rl::ReplayBuffer::bytes_for(spec.obs_dim, spec.act_dim, double(tc.imagined_capacity));
-  const auto gib = [](double b) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%.1f GiB", b / (1024.0 * 1024.0 * 1024.0));
-    return std::string(s);
-  };
-  if (real + imagined > 0.8 * physical)
-    throw ConfigError(std::string(real >= imagined ? "trainer.replay_capacity" : "trainer.imagined_capacity") +
-                      ": the replay buffers need " + gib(real + imagined) + " for this task (real " + gib(real) +
-                      ", imagined " + gib(imagined) + "), more than 80% of this machine's " + gib(physical));
+  const std::string why = buffer_memory_problem(spec.obs_dim, spec.act_dim, double(tc.replay_capacity),
+                                                double(tc.imagined_capacity), "trainer.replay_capacity",
+                                                "trainer.imagined_capacity");
+  if (!why.empty()) throw ConfigError(why);
 }
 
 }  // namespace
@@ -55,6 +43,11 @@ void Session::event_cb(void* ctx, const char* kind, const char* payload_json) {
   static_cast<Session*>(ctx)->metrics_.add_event(kind, payload);
 }
 
+int64_t Session::env_steps_cb(void* ctx) {
+  const Trainer* trainer = static_cast<Session*>(ctx)->trainer_;
+  return trainer ? trainer->env_steps() : -1;
+}
+
 Session::Session(RunConfig config, const plugin::Registry& registry) : config_(std::move(config)) {
   const auto& env_c = registry.find(SIGLAB_KIND_ENV, config_.env.name);
   const auto& algo_c = registry.find(SIGLAB_KIND_ALGORITHM, config_.algorithm.name);
@@ -73,6 +66,7 @@ Session::Session(RunConfig config, const plugin::Registry& registry) : config_(s
   host_.report_scalar = &report_cb;
   host_.get_extension = nullptr;
   host_.report_event = &event_cb;
+  host_.env_steps = &env_steps_cb;
 
   const RunSeeds seeds = RunSeeds::derive(config_.seed);
   env_.emplace(env_c, config_.env.config.dump(), seeds.env, &host_);

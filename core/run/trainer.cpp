@@ -1,8 +1,10 @@
 #include <siglab/run/trainer.hpp>
 
 #include <siglab/rl/replay_buffer.hpp>
+#include <siglab/run/buffer_memory.hpp>
 #include <siglab/run/demonstrations.hpp>
 #include <siglab/run/divergence.hpp>
+#include <siglab/run/host_callbacks.hpp>
 #include <siglab/run/schedule.hpp>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
 
 namespace siglab::run {
 namespace {
@@ -25,97 +28,11 @@ struct Diverged : std::runtime_error {
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Host callbacks handed to generators. Each keeps its own batch storage: a sampler's pointers
-// stay valid until its next call, as the ABI promises.
-struct SamplerContext {
-  const rl::ReplayBuffer* buffer;
-  sdk::Rng* rng;
-  rl::BatchStorage storage;
-};
-
-// Fills rows of the context's storage with `fill` and hands the caller a view of them (written
-// up to the caller's struct_size). Refuses an empty buffer, a missing out and n = 0.
-template <class Fill>
-siglab_status hand_out(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* out, Fill fill) {
-  auto* c = static_cast<SamplerContext*>(ctx);
-  if (c->buffer->size() == 0 || out == nullptr || n == 0) return SIGLAB_E_BAD_STATE;
-  c->storage.resize(n, seq_len, c->buffer->obs_dim(), c->buffer->act_dim());
-  fill(*c);
-  sdk::write_sized(out, c->storage.view());
-  return SIGLAB_OK;
-}
-
-siglab_status sample_cb(void* ctx, uint32_t n, uint32_t seq_len, siglab_batch* out) {
-  seq_len = std::max<uint32_t>(seq_len, 1);
-  return hand_out(ctx, n, seq_len, out,
-                  [&](SamplerContext& c) { c.buffer->sample_into(*c.rng, n, seq_len, c.storage, 0); });
-}
-uint64_t size_cb(void* ctx) { return static_cast<SamplerContext*>(ctx)->buffer->size(); }
-
-siglab_status sample_distinct_cb(void* ctx, uint32_t n, siglab_batch* out) {
-  // min(n, size) rows: a buffer smaller than the request gives all it holds, once each.
-  const uint32_t m = uint32_t(std::min<uint64_t>(n, static_cast<SamplerContext*>(ctx)->buffer->size()));
-  return hand_out(ctx, m, 1, out,
-                  [&](SamplerContext& c) { c.buffer->sample_distinct_into(*c.rng, m, c.storage, 0); });
-}
-
-struct PolicyContext {
-  plugin::AlgorithmInstance* algorithm;
-  std::string error;  // the algorithm's message when a generator's policy call failed
-};
-
-siglab_status policy_cb(void* ctx, const float* obs, uint32_t n, uint32_t /*obs_dim*/, int32_t deterministic,
-                        float* act, uint32_t /*act_dim*/) {
-  auto* c = static_cast<PolicyContext*>(ctx);
-  try {
-    c->algorithm->act(obs, n, deterministic != 0, act);
-    return SIGLAB_OK;
-  } catch (const std::exception& e) {
-    c->error = e.what();
-    return SIGLAB_E_INTERNAL;
-  }
-}
-
-struct SinkContext {
-  rl::ReplayBuffer* imagined;
-  int64_t appended = 0;  // transitions in the current log period
-  std::string error;     // why the last append was refused, for the generator's failure message
-};
-
-bool all_finite(const float* v, size_t n) {
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
-
-// Nothing non-finite enters the imagined buffer: a whole batch is refused before any of it is
-// stored, and the reason is kept so that the run's failure names the generator and what it sent.
-siglab_status append_cb(void* ctx, const siglab_batch* t) {
-  auto* c = static_cast<SinkContext*>(ctx);
-  if (t == nullptr || t->seq_len > 1 || t->obs_dim != c->imagined->obs_dim() || t->act_dim != c->imagined->act_dim()) {
-    c->error = "the imagined batch's shape does not match the task";
-    return SIGLAB_E_INVALID_ARGUMENT;
-  }
-  for (uint32_t i = 0; i < t->n; ++i) {
-    const char* bad = !std::isfinite(t->reward[i])                                      ? "reward"
-                      : !all_finite(t->obs + size_t(i) * t->obs_dim, t->obs_dim)         ? "obs"
-                      : !all_finite(t->next_obs + size_t(i) * t->obs_dim, t->obs_dim)    ? "next_obs"
-                      : !all_finite(t->act + size_t(i) * t->act_dim, t->act_dim)         ? "act"
-                                                                                         : nullptr;
-    if (bad) {
-      c->error = "imagined transition " + std::to_string(i) + " of " + std::to_string(t->n) + " has a non-finite " + bad;
-      return SIGLAB_E_NUMERIC;
-    }
-  }
-  for (uint32_t i = 0; i < t->n; ++i) {
-    c->imagined->add(t->obs + size_t(i) * t->obs_dim, t->act + size_t(i) * t->act_dim, t->reward[i],
-                     t->next_obs + size_t(i) * t->obs_dim, t->mask ? t->mask[i] : 1.0f, false, true);
-  }
-  const bool terminal = t->n > 0 && t->mask && t->mask[t->n - 1] == 0.0f;
-  c->imagined->end_episode(terminal, -1.0);  // imagined data has no Monte Carlo return
-  c->appended += t->n;
-  return SIGLAB_OK;
-}
+// The most policy updates per timestep a generator may ask for (advice.updates_per_step, ABI 1.3):
+// MBPO uses 20; a value beyond this is a generator's bug, not a setting.
+constexpr uint32_t kMaxUpdatesPerStep = 1000;
+// The largest imagined buffer a generator may ask for: trainer.imagined_capacity's own maximum.
+constexpr uint64_t kMaxImaginedCapacity = 1000000000;
 
 }  // namespace
 
@@ -187,14 +104,16 @@ struct Trainer::State {
         obs(spec.obs_dim), next_obs(spec.obs_dim), act(spec.act_dim), env_act(spec.act_dim),
         divergence(c.trainer.divergence_factor) {
     for (float level : spec.reward_levels) max_abs_reward = std::max(max_abs_reward, double(std::fabs(level)));
-    real_sampler_ctx = {&real, &rng, {}};
-    start_sampler_ctx = {&real, &rng, {}};
-    sink_ctx = {&imagined, 0, {}};
-    real_sampler = {sizeof(siglab_sampler), &real_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
-    start_sampler = {sizeof(siglab_sampler), &start_sampler_ctx, &sample_cb, &size_cb, &sample_distinct_cb};
-    policy_ctx = {&parts.algorithm, {}};
-    policy = {sizeof(siglab_policy), &policy_ctx, &policy_cb};
-    sink = {sizeof(siglab_transition_sink), &sink_ctx, &append_cb};
+    for (SamplerContext* c : {&real_sampler_ctx, &start_sampler_ctx}) {
+      c->buffer = &real;
+      c->rng = &rng;
+    }
+    sink_ctx.imagined = &imagined;
+    policy_ctx.algorithm = &parts.algorithm;
+    real_sampler = sampler_table(real_sampler_ctx);
+    start_sampler = sampler_table(start_sampler_ctx);
+    policy = policy_table(policy_ctx);
+    sink = sink_table(sink_ctx);
     advice.struct_size = sizeof(advice);
   }
 
@@ -297,20 +216,46 @@ struct Trainer::State {
     auto t0 = Clock::now();
     parts.generator->train(real_sampler, t);
     advice = parts.generator->advise(t);
+    apply_advice();
     period_generator_train_s += seconds_since(t0);
     t0 = Clock::now();
     try {
       parts.generator->imagine(start_sampler, policy, sink, t);
     } catch (const plugin::PluginError& e) {
       // A failure inside the policy callback is the algorithm's: say so with its own message. One
-      // the sink refused is the generator's (its label leads the message): say what it sent.
-      if (!policy_ctx.error.empty()) throw std::runtime_error(std::string(e.what()) + "; the policy said: " + policy_ctx.error);
-      if (!sink_ctx.error.empty())
+      // the sink refused is the generator's (its label leads the message): say what it sent. An
+      // SDK generator's message has the reason already (through last_error); a C one's may not.
+      const auto has = [&](const std::string& why) { return std::string_view(e.what()).find(why) != std::string_view::npos; };
+      if (!policy_ctx.error.empty())
+        throw std::runtime_error(has(policy_ctx.error) ? std::string(e.what())
+                                                       : std::string(e.what()) + "; the policy said: " + policy_ctx.error);
+      if (!sink_ctx.error.empty() && !has(sink_ctx.error))
         throw plugin::PluginError(std::string(e.what()) + "; the host's sink refused it: " + sink_ctx.error, e.status());
       throw;
     }
     period_imagine_s += seconds_since(t0);
   }
+
+  // What the advice asks of the host (ABI 1.3): the updates per timestep, checked here, and the
+  // imagined buffer's capacity, changed at once keeping the newest transitions.
+  void apply_advice() {
+    const std::string who = parts.generator->label() + ": advice.";
+    if (advice.updates_per_step > kMaxUpdatesPerStep)
+      throw plugin::PluginError(who + "updates_per_step is " + std::to_string(advice.updates_per_step) +
+                                ", more than the host runs (at most " + std::to_string(kMaxUpdatesPerStep) + ")");
+    const uint64_t capacity = advice.imagined_capacity;
+    if (capacity == 0 || capacity == imagined.capacity()) return;
+    if (capacity > kMaxImaginedCapacity)
+      throw plugin::PluginError(who + "imagined_capacity is " + std::to_string(capacity) + ", more than the host keeps (at most " +
+                                std::to_string(kMaxImaginedCapacity) + ")");
+    const std::string memory = buffer_memory_problem(spec.obs_dim, spec.act_dim, double(real.capacity()), double(capacity),
+                                                     "trainer.replay_capacity", who + "imagined_capacity");
+    if (!memory.empty()) throw plugin::PluginError(memory);
+    imagined.set_capacity(size_t(capacity));
+  }
+
+  // Policy updates this timestep: the generator's advice while one is attached, else 1.
+  uint32_t updates_per_step() const { return parts.generator && advice.updates_per_step > 0 ? advice.updates_per_step : 1; }
 
   // Events the plugins reported during this timestep, written at it.
   void write_plugin_events(int64_t t) {
@@ -418,7 +363,11 @@ struct Trainer::State {
     metrics.add("buffer/real", double(real.size()));
     metrics.add("buffer/imagined", double(imagined.size()));
     metrics.add("interaction/rate", schedule.interaction_rate());
-    if (parts.generator) metrics.add("imagined/appended", double(sink_ctx.appended));
+    if (parts.generator) {
+      metrics.add("imagined/appended", double(sink_ctx.appended));
+      metrics.add("generator/updates_per_step", double(updates_per_step()));
+      metrics.add("buffer/imagined_capacity", double(imagined.capacity()));
+    }
     sink_ctx.appended = 0;
     std::string diverged;
     for (const auto& [key, mean] : metrics.take_means()) {
@@ -491,8 +440,11 @@ struct Trainer::State {
     w.put(advice.model_loss);
     w.put(advice.loss_mean);
     w.put(advice.loss_std);
+    w.put(advice.imagined_capacity);
+    w.put(advice.updates_per_step);
     w.put(rng);
     real.save(w);
+    w.put<uint64_t>(imagined.capacity());  // a generator's advice may have changed it (format 2)
     imagined.save(w);
     schedule.save(w);
     metrics.save(w);
@@ -524,8 +476,14 @@ struct Trainer::State {
     advice.model_loss = r.get<double>();
     advice.loss_mean = r.get<double>();
     advice.loss_std = r.get<double>();
+    advice.imagined_capacity = r.get<uint64_t>();
+    advice.updates_per_step = r.get<uint32_t>();
     rng = r.get<sdk::Rng>();
     real.load(r);
+    const uint64_t imagined_capacity = r.get<uint64_t>();
+    if (imagined_capacity == 0 || imagined_capacity > kMaxImaginedCapacity)
+      throw std::runtime_error("imagined buffer capacity " + std::to_string(imagined_capacity) + " out of range");
+    imagined.set_capacity(size_t(imagined_capacity));
     imagined.load(r);
     schedule.load(r);
     metrics.load(r);
@@ -595,7 +553,7 @@ struct Trainer::State {
     maybe_switch(t);
     if (policy_updates) {
       const auto t0 = Clock::now();
-      update(t, parts.generator != nullptr);
+      for (uint32_t i = updates_per_step(); i > 0; --i) update(t, parts.generator != nullptr);
       period_update_s += seconds_since(t0);
     }
     write_plugin_events(t);

@@ -184,6 +184,7 @@ int run_experiment(const Options& o, const std::string& command_line) {
                                                if (!o.quiet) printer.update(p);
                                              },
                                              &plan);
+    session->attach(*trainer);
     if (checkpoint) {
       trainer->restore(*checkpoint, plan.path);
       const nlohmann::json payload = {{"checkpoint", plan.path}, {"phase", int(checkpoint->phase)}};

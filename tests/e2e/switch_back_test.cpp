@@ -63,8 +63,9 @@ TEST_CASE("the sink refuses a non-finite imagined transition and the failure nam
   const Result r = run_siglab({"run", write_config(d, c), "--db", db, "--plugin-dir", kFixtures, "--quiet"});
   INFO(r.out);
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.out, Catch::Contains("generator 'toggle': imagine:"));
-  CHECK_THAT(r.out, Catch::Contains("the host's sink refused it: imagined transition 0 of 1 has a non-finite next_obs"));
+  // The sink's reason reaches the generator's own exception through its last_error (ABI 1.3).
+  CHECK_THAT(r.out, Catch::Contains("generator 'toggle': imagine: host callback failed: sink.append: imagined transition 0 "
+                                    "of 1 has a non-finite next_obs"));
   CHECK(query_one(db, "SELECT status FROM runs") == "failed");
   CHECK(query_one(db, "SELECT MAX(value) FROM scalars WHERE key = 'buffer/imagined'") == "0.0");
   CHECK(query_one(db, "SELECT timestep FROM events WHERE kind = 'nan_abort'") == "150");

@@ -20,7 +20,8 @@
 
 namespace siglab::run {
 
-inline constexpr uint32_t kCheckpointFormat = 1;
+// 2: the trainer's body holds the ABI 1.3 advice fields and the imagined buffer's capacity.
+inline constexpr uint32_t kCheckpointFormat = 2;
 
 // A missing, truncated, corrupt or foreign checkpoint; the message names the file.
 class CheckpointError : public std::runtime_error {

@@ -27,6 +27,9 @@ class Session {
   const RunConfig& config() const { return config_; }
   RunParts parts();
   MetricAccumulator& metrics() { return metrics_; }
+  // The trainer that runs these parts, whose env steps the host's env_steps service reports (with
+  // a resume's restored count); -1 to the plugins until one is attached.
+  void attach(const Trainer& trainer) { trainer_ = &trainer; }
   // [{"kind","name","version","library","library_version","file","sha256"}, ...] for the runs row.
   std::string plugins_json() const;
 
@@ -34,10 +37,12 @@ class Session {
   static void log_cb(void* ctx, int32_t level, const char* message);
   static void report_cb(void* ctx, const char* key, double value);
   static void event_cb(void* ctx, const char* kind, const char* payload_json);
+  static int64_t env_steps_cb(void* ctx);
 
   RunConfig config_;
   MetricAccumulator metrics_;
   siglab_host host_{};
+  const Trainer* trainer_ = nullptr;
   // Declared last: destroyed first, before the services they point to.
   std::optional<plugin::EnvInstance> env_, eval_env_;
   std::optional<plugin::AlgorithmInstance> algorithm_;
