@@ -48,6 +48,18 @@ TEST_CASE("a generator built against ABI 1.1 loads and runs: one update per time
   CHECK(query_one(db, "SELECT value FROM scalars WHERE key = 'buffer/imagined' AND timestep = 300") == "293.0");
 }
 
+TEST_CASE("a C generator that passes the sink's refusal on without a message still fails naming the sink's reason",
+          "[e2e][abi][sink]") {
+  TempDir d("abi-v11-nan");
+  const std::string db = d.file("nan.db");
+  const Result r = run_in(d, config(R"({"name": "gen-v11", "config": {"nan_at": 50}})"), db);
+  INFO(r.out);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("generator 'gen-v11': imagine: failed (status -6); the host's sink refused it: "
+                                    "imagined transition 0 of 1 has a non-finite reward"));
+  CHECK(query_one(db, "SELECT timestep FROM events WHERE kind = 'nan_abort'") == "50");
+}
+
 TEST_CASE("advice.updates_per_step N runs N policy updates per timestep, and more than the host's maximum is refused",
           "[e2e][abi]") {
   TempDir d("abi-updates");
