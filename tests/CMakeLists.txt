@@ -32,7 +32,7 @@ endfunction()
 # Areas, in dependency order. Each must exist: a missing folder is a configure error, not a
 # silently smaller suite.
 add_subdirectory(fixtures)
-foreach(area layering unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/arm unit/sig unit/sweep unit/report
-             plugins e2e e2e/sig e2e/sweep e2e/report fuzz)
+foreach(area layering unit/sdk unit/nn unit/rl unit/db unit/plugin unit/run unit/ode unit/arm unit/sig unit/mbpo unit/sweep unit/report
+             plugins e2e e2e/sig e2e/mbpo e2e/sweep e2e/report fuzz)
   add_subdirectory(${area})
 endforeach()
