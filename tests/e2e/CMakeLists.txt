@@ -14,7 +14,7 @@ target_compile_definitions(out_of_tree_plugin_test PRIVATE SIGLAB_TEST_CMAKE="${
 siglab_add_test(learning_test SOURCES learning_test.cpp LABELS "e2e;slow" TIMEOUT 900)
 add_dependencies(learning_test siglab siglab_pendulum siglab_sac siglab_td3)
 siglab_add_test(resume_test SOURCES resume_test.cpp LABELS e2e TIMEOUT 600)
-add_dependencies(resume_test siglab siglab_pendulum siglab_random siglab_navigation siglab_sac siglab_gqe siglab_sig)
+add_dependencies(resume_test siglab siglab_pendulum siglab_random siglab_navigation siglab_sac siglab_gqe siglab_sig siglab_mbpo)
 
 # The fault-injecting SQLite VFS, preloaded into the host by the storage-fault test.
 add_library(siglab_sqlite_fault_vfs MODULE ${PROJECT_SOURCE_DIR}/tests/support/sqlite_fault_vfs.c)

@@ -42,6 +42,20 @@ const char* kGqeRun = R"({
               "eval_episodes": 2, "log_every": 250, "checkpoint_every": 300}
 })";
 
+// SAC + MBPO: the ensemble with its Adam states and scaler, the elites, the rollout length that
+// grows by env-step epoch, the imagined buffer MBPO resized, and 3 updates per timestep.
+const char* kMbpoRun = R"({
+  "experiment": "resume", "seed": 4,
+  "env": {"name": "navigation"},
+  "algorithm": {"name": "sac", "config": {"hidden": [32, 32], "batch_size": 64}},
+  "generator": {"name": "mbpo", "config": {"members": 3, "elites": 2, "hidden": [32, 32],
+                                            "weight_decay": [0.00005, 0.0001, 0.0001], "train_every": 200,
+                                            "max_epochs": 4, "rollouts_per_step": 2, "rollout_schedule": [0, 2, 1, 3],
+                                            "epoch_length": 400, "updates_per_step": 3}},
+  "trainer": {"total_timesteps": 2000, "random_steps": 200, "learning_starts": 200, "eval_every": 500,
+              "eval_episodes": 2, "log_every": 250, "checkpoint_every": 300}
+})";
+
 bool wait_for_file(const std::string& path, double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < deadline) {
@@ -124,6 +138,11 @@ TEST_CASE("SAC + SIG on Navigation killed at a random moment and resumed: the sa
 TEST_CASE("GQE (windows of n steps, demonstrations) killed and resumed: the same tables as left alone",
           "[e2e][resume]") {
   kill_and_resume(kGqeRun, "resume_gqe");
+}
+
+TEST_CASE("SAC + MBPO on Navigation killed at a random moment and resumed: the same tables as left alone",
+          "[e2e][resume][mbpo]") {
+  kill_and_resume(kMbpoRun, "resume_mbpo");
 }
 
 TEST_CASE("every stop signal checkpoints, records the run as interrupted with its name, and resumes",
