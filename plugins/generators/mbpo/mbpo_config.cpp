@@ -23,7 +23,7 @@ const char* const kMbpoConfigSchema = R"json({
     "improvement": {"type": "number", "default": 0.01, "minimum": 0, "maximum": 1, "description": "relative holdout improvement of a member that resets the patience"},
     "max_epochs": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "description": "cap on epochs per retrain; 0: none (official)"},
     "rollouts_per_step": {"type": "integer", "default": 400, "minimum": 0, "maximum": 100000, "description": "model rollouts per env step: rollouts_per_step x train_every start states after each retrain (official 100k / 250)"},
-    "rollout_schedule": {"type": "array", "items": {"type": "integer", "minimum": 0}, "minItems": 4, "maxItems": 4, "default": [20, 150, 1, 15], "description": "[start_epoch, end_epoch, min_length, max_length]: rollout length min_length up to start_epoch, then linear to max_length at end_epoch (official Hopper)"},
+    "rollout_schedule": {"type": "array", "items": {"type": "integer", "minimum": 0, "maximum": 1000000}, "minItems": 4, "maxItems": 4, "default": [20, 150, 1, 15], "description": "[start_epoch, end_epoch, min_length, max_length]: rollout length min_length up to start_epoch, then linear to max_length at end_epoch (official Hopper)"},
     "epoch_length": {"type": "integer", "default": 1000, "minimum": 1, "maximum": 100000000, "description": "env steps per epoch of the schedule and of retention"},
     "retain_epochs": {"type": "integer", "default": 1, "minimum": 1, "maximum": 1000, "description": "epochs of rollouts the imagined buffer keeps: capacity retain_epochs x rollouts_per_step x epoch_length x rollout length"},
     "deterministic": {"type": "boolean", "default": false, "description": "rollouts take the chosen elite's mean instead of a sample"},

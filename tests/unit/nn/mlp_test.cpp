@@ -71,7 +71,7 @@ TEST_CASE("Mlp SiLU (MBPO's swish): parameter and input gradients match central 
   check_all(f);
 }
 
-TEST_CASE("SiLU's forward is x sigmoid(x); Dense alone computes it, its derivative needs the pre-activation", "[nn][mlp]") {
+TEST_CASE("SiLU's forward is x sigmoid(x), Dense alone computes it, its derivative needs the pre-activation", "[nn][mlp]") {
   nn::Tensor y(3, 1);
   const float xs[3] = {-2.0f, 0.0f, 1.5f};
   for (int i = 0; i < 3; ++i) y.map()(i, 0) = xs[i];
