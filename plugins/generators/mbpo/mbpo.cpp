@@ -56,7 +56,8 @@ Mbpo::Mbpo(const sdk::Context& ctx) : Mbpo(MbpoConfig::from_json(ctx.config()), 
 
 Mbpo::Mbpo(const MbpoConfig& config, const sdk::EnvSpec& spec, uint64_t seed, const siglab_host* host)
     : config_(config), obs_dim_(int(spec.obs_dim)), act_dim_(int(spec.act_dim)), host_(host), rng_(seed),
-      ensemble_(ensemble_options(config, spec), rng_), rollout_(rollout_task(spec, config)) {
+      ensemble_(ensemble_options(config, spec), rng_), rollout_(rollout_task(spec, config)),
+      trajectory_(spec.obs_dim, spec.act_dim) {
   const uint32_t max_length = uint32_t(config.rollout_schedule[3]);
   for (uint32_t h = 1; h <= max_length; ++h) {
     char key[40];
@@ -168,28 +169,11 @@ void Mbpo::imagine(const sdk::Sampler& starts, const sdk::Policy& policy, const 
   const uint32_t length = rollout_length();
   const uint64_t total = uint64_t(config_.rollouts_per_step) * config_.train_every;
   rollout_stats_ = RolloutStats{};
-  const std::vector<float> nan(length, std::numeric_limits<float>::quiet_NaN());
-  const std::vector<uint8_t> zeros(length, 0), ones(length, 1);
   const ActFn act = [&](const float* obs, uint32_t n, float* a) {
     policy.act(obs, n, uint32_t(obs_dim_), false, a, uint32_t(act_dim_));
   };
   const AppendFn append = [&](const TrajectoryOut& t) {
-    siglab_batch b{};
-    b.struct_size = sizeof(b);
-    b.n = t.n;
-    b.seq_len = 1;
-    b.obs_dim = uint32_t(obs_dim_);
-    b.act_dim = uint32_t(act_dim_);
-    b.obs = t.obs;
-    b.act = t.act;
-    b.reward = t.reward;
-    b.next_obs = t.next_obs;
-    b.mask = t.mask;
-    b.mc_return = nan.data();  // imagined: no Monte Carlo return
-    b.is_demo = zeros.data();
-    b.is_imagined = ones.data();
-    b.valid = ones.data();
-    sink.append(b);
+    sink.append(trajectory_.view(t.n, t.obs, t.act, t.reward, t.next_obs, t.mask));
   };
   for (uint64_t done = 0; done < total;) {
     const uint32_t n = uint32_t(std::min<uint64_t>(config_.rollout_chunk, total - done));

@@ -11,6 +11,7 @@
 #include "mbpo_config.hpp"
 #include "model_rollout.hpp"
 
+#include <siglab/sdk/callbacks.hpp>
 #include <siglab/sdk/components.hpp>
 #include <siglab/sdk/random.hpp>
 
@@ -67,6 +68,7 @@ class Mbpo final : public sdk::Generator {
   bool rollout_due_ = false;  // a retrain happened this timestep and its rollouts are still to come
   std::vector<float> x_, y_, hold_x_, hold_y_;
   std::vector<std::string> disagreement_keys_;
+  sdk::ImaginedTrajectory trajectory_;
 };
 
 }  // namespace siglab::mbpo

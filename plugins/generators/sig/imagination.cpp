@@ -41,9 +41,7 @@ void Imaginer::reserve(uint32_t b, uint32_t horizon) {
   level_.resize(rows);
   next_obs_.resize(rows * obs_dim_);
   mask_.resize(rows);
-  mc_return_.assign(horizon, std::numeric_limits<float>::quiet_NaN());
-  flags_zero_.assign(horizon, 0);
-  flags_one_.assign(horizon, 1);
+  trajectory_.reserve(horizon);
   length_.assign(b, 0);
   dropped_.assign(b, 0);
   cur_.resize(size_t(b) * obs_dim_);
@@ -130,21 +128,8 @@ ImagineCounts Imaginer::run(Ssg& ssg, const RewardFilter& filter, const float* s
   for (uint32_t i = 0; i < b; ++i) {
     if (dropped_[i] || length_[i] == 0) continue;
     const size_t row = size_t(i) * horizon;
-    siglab_batch t{};
-    t.struct_size = sizeof(t);
-    t.n = length_[i];
-    t.seq_len = 1;
-    t.obs_dim = uint32_t(obs_dim_);
-    t.act_dim = uint32_t(act_dim_);
-    t.obs = &obs_[row * obs_dim_];
-    t.act = &act_[row * act_dim_];
-    t.reward = &reward_[row];
-    t.next_obs = &next_obs_[row * obs_dim_];
-    t.mask = &mask_[row];
-    t.mc_return = mc_return_.data();
-    t.is_demo = flags_zero_.data();
-    t.is_imagined = flags_one_.data();
-    t.valid = flags_one_.data();
+    const siglab_batch t = trajectory_.view(length_[i], &obs_[row * obs_dim_], &act_[row * act_dim_], &reward_[row],
+                                            &next_obs_[row * obs_dim_], &mask_[row]);
     sink.append(t);
     ++c.trajectories;
     c.transitions += t.n;

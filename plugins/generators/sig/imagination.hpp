@@ -30,7 +30,8 @@ struct ImagineCounts {
 
 class Imaginer {
  public:
-  Imaginer(int obs_dim, int act_dim, UncertainPolicy policy) : obs_dim_(obs_dim), act_dim_(act_dim), uncertain_(policy) {}
+  Imaginer(int obs_dim, int act_dim, UncertainPolicy policy)
+      : obs_dim_(obs_dim), act_dim_(act_dim), uncertain_(policy), trajectory_(uint32_t(obs_dim), uint32_t(act_dim)) {}
   // The env's observation bounds (obs_dim each; empty: none) and what a state outside them becomes.
   void set_bounds(std::vector<float> low, std::vector<float> high, BoundsPolicy policy);
 
@@ -52,8 +53,8 @@ class Imaginer {
   BoundsPolicy bounds_ = BoundsPolicy::off;
   std::vector<int64_t> level_steps_;
   // Trajectory i's step k lives at row i*horizon + k of these (rows x dim, row-major).
-  std::vector<float> obs_, act_, reward_, next_obs_, mask_, mc_return_;
-  std::vector<uint8_t> flags_zero_, flags_one_;
+  std::vector<float> obs_, act_, reward_, next_obs_, mask_;
+  sdk::ImaginedTrajectory trajectory_;
   std::vector<uint32_t> length_;
   std::vector<uint8_t> dropped_;
   // The active trajectories' current states and one step's outputs (m x dim).

@@ -91,4 +91,45 @@ class TransitionSink {
   const siglab_transition_sink* s_;
 };
 
+// A generated trajectory as one sink append takes it: the generator's own arrays (n steps, row-
+// major) and the columns every imagined step shares (no Monte Carlo return, not a demonstration,
+// imagined, valid), kept here for up to the longest trajectory seen.
+class ImaginedTrajectory {
+ public:
+  ImaginedTrajectory(uint32_t obs_dim, uint32_t act_dim) : obs_dim_(obs_dim), act_dim_(act_dim) {}
+  // Grows the shared columns to `steps` (never shrinks: the steady state allocates nothing).
+  void reserve(uint32_t steps) {
+    if (steps <= nan_.size()) return;
+    nan_.assign(steps, std::numeric_limits<float>::quiet_NaN());
+    zero_.assign(steps, 0);
+    one_.assign(steps, 1);
+  }
+  // The batch view of n steps; valid while the arrays are and until the next reserve().
+  siglab_batch view(uint32_t n, const float* obs, const float* act, const float* reward, const float* next_obs,
+                    const float* mask) {
+    reserve(n);
+    siglab_batch t{};
+    t.struct_size = sizeof(t);
+    t.n = n;
+    t.seq_len = 1;
+    t.obs_dim = obs_dim_;
+    t.act_dim = act_dim_;
+    t.obs = obs;
+    t.act = act;
+    t.reward = reward;
+    t.next_obs = next_obs;
+    t.mask = mask;
+    t.mc_return = nan_.data();
+    t.is_demo = zero_.data();
+    t.is_imagined = one_.data();
+    t.valid = one_.data();
+    return t;
+  }
+
+ private:
+  uint32_t obs_dim_, act_dim_;
+  std::vector<float> nan_;
+  std::vector<uint8_t> zero_, one_;
+};
+
 }  // namespace siglab::sdk
