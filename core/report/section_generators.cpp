@@ -48,7 +48,9 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
               "success against real env steps; right: against the seconds spent in the timed phases (the "
               "<code>timings</code> table; one thread per run, so wall seconds are CPU seconds on an idle "
               "machine), each point at the mean over seeds of both coordinates at one evaluation timestep. "
-              "Smoothing: " + smoothing_text(o) + ".</p>\n";
+              "Smoothing: " + smoothing_text(o) + "." +
+              (o.budget ? " Evaluations up to " + std::to_string(*o.budget) + " env steps (<code>--budget</code>)." : "") +
+              "</p>\n";
   int plot = 0;
   for (const auto& env : envs(d)) {
     const auto groups = runs_by_group(d, env, true);
@@ -72,6 +74,7 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
         if (ev == d.evals.end()) continue;
         const auto ts = d.timed_seconds.find(run->run_id);
         for (const EvalRound& e : ev->second) {
+          if (o.budget && e.env_steps > *o.budget) break;
           su.push_back({e.timestep, e.success_rate});
           st.push_back({e.timestep, double(e.env_steps)});
           se.push_back({e.timestep, ts == d.timed_seconds.end() ? std::numeric_limits<double>::quiet_NaN()

@@ -41,6 +41,10 @@ Command add_report_command(CLI::App& app) {
   cmd->add_option("--bootstrap", o->report.resamples, "Stratified bootstrap replicates for the IQM intervals")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  cmd->add_option("--budget", o->report.budget,
+                  "Generators head to head: only evaluations up to this many env steps (runs of other lengths "
+                  "compared at an equal budget)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--bootstrap-seed", o->report.seed, "Seed of the bootstrap (the report is reproducible)")
       ->capture_default_str();
   return {cmd, [o] {

@@ -57,6 +57,15 @@ TEST_CASE("generators section: success against env steps and cumulative timed se
   CHECK(std::stod(mbpo[5]) == Approx(45.0));  // mean of 30 s and 60 s
   CHECK(std::stod(none[6]) == Approx(0.5));
   CHECK(std::stod(mbpo[6]) == Approx(1.0));
+  // --budget: evaluations up to that many env steps only.
+  report::Options budget;
+  budget.budget = 300;
+  const auto cut = report::build_report(report::load(db, std::nullopt), budget);
+  for (const auto& x : cut.tables)
+    if (x.id == "generators") {
+      CHECK(x.rows.size() == 6);
+      for (const auto& row : x.rows) CHECK(std::stod(row[4].csv_text()) <= 300);
+    }
   // Two figures, one per axis, named after the task.
   int figures = 0;
   for (const auto& f : r.figures) figures += f.id == "h2h-steps-nav" || f.id == "h2h-seconds-nav";

@@ -21,6 +21,7 @@ struct Options {
   int resamples = 2000;                   // stratified bootstrap replicates
   uint64_t seed = 2021;                   // bootstrap seed: the same report every time
   std::optional<PaperTable> paper;        // --paper: published numbers to set beside the cells
+  std::optional<int64_t> budget;          // --budget: the head-to-head section stops at this many env steps
 };
 
 // A plot of the report as a standalone SVG file (--figures): id = its file stem, e.g. "success-lift".
