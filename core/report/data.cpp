@@ -174,14 +174,29 @@ void load_timings(const db::Database& db, ReportData& d) {
                            " GROUP BY t.run_id, t.phase",
                    d.experiment);
   while (s.step()) d.timings[s.column_int64(0)][s.column_text(1)] = real_or_nan(s, 2);
-  auto c = prepare(db, std::string("SELECT t.run_id, t.timestep, SUM(t.seconds) FROM timings t ") + kRunFilter +
-                           " GROUP BY t.run_id, t.timestep ORDER BY t.run_id, t.timestep",
+  // Cumulative seconds per run: CPU where the run has the cpu timing, else its phases' wall sum.
+  auto c = prepare(db, std::string("SELECT t.run_id, t.timestep, SUM(CASE WHEN t.phase = 'cpu' THEN 0 ELSE t.seconds END), "
+                                   "SUM(CASE WHEN t.phase = 'cpu' THEN t.seconds END) FROM timings t ") +
+                           kRunFilter + " GROUP BY t.run_id, t.timestep ORDER BY t.run_id, t.timestep",
                    d.experiment);
+  std::map<int64_t, std::vector<Point>> wall, cpu;
   while (c.step()) {
-    auto& series = d.timed_seconds[c.column_int64(0)];
-    const double before = series.empty() ? 0.0 : series.back().value;
-    const double add = real_or_nan(c, 2);
-    series.push_back({c.column_int64(1), before + (std::isfinite(add) ? add : 0.0)});
+    const int64_t run = c.column_int64(0), t = c.column_int64(1);
+    for (auto [series, col] : {std::pair{&wall, 2}, std::pair{&cpu, 3}}) {
+      if (c.column_is_null(col)) continue;
+      auto& v = (*series)[run];
+      const double add = real_or_nan(c, col);
+      v.push_back({t, (v.empty() ? 0.0 : v.back().value) + (std::isfinite(add) ? add : 0.0)});
+    }
+  }
+  for (auto& [run, series] : wall) {
+    const auto k = cpu.find(run);
+    if (k != cpu.end() && k->second.size() == series.size()) {
+      d.timed_seconds[run] = std::move(k->second);
+      d.cpu_timed.insert(run);
+    } else {
+      d.timed_seconds[run] = std::move(series);
+    }
   }
 }
 

@@ -45,9 +45,11 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
             {"env", "group", "timestep", "n", "env_steps", "seconds", "success_mean", "success_stderr"},
             {}};
   sec.body += "<p>Tasks whose finished runs used more than one generator (or none beside one). Left: evaluation "
-              "success against real env steps; right: against the seconds spent in the timed phases (the "
-              "<code>timings</code> table; one thread per run, so wall seconds are CPU seconds on an idle "
-              "machine), each point at the mean over seeds of both coordinates at one evaluation timestep. "
+              "success against real env steps; right: against seconds from the <code>timings</code> table: the "
+              "run process's CPU seconds where it recorded them (timing <code>cpu</code>), else the wall seconds "
+              "of its timed phases (one thread per run: CPU seconds only on a machine that was not "
+              "oversubscribed; the legend says which). Each point is at the mean over seeds of both coordinates "
+              "at one evaluation timestep. "
               "Smoothing: " + smoothing_text(o) + "." +
               (o.budget ? " Evaluations up to " + std::to_string(*o.budget) + " env steps (<code>--budget</code>)." : "") +
               "</p>\n";
@@ -59,7 +61,7 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
     if (generators.size() < 2) continue;
     const std::string id = std::to_string(plot++);
     Plot by_steps{"h2h-steps-" + id, env + ": success against env steps", "env steps", "success rate", {{-0.02, 1.02}}, 0.0};
-    Plot by_seconds{"h2h-seconds-" + id, env + ": success against timed seconds", "seconds (timed phases)",
+    Plot by_seconds{"h2h-seconds-" + id, env + ": success against seconds", "seconds (CPU, or timed wall)",
                     "success rate", {{-0.02, 1.02}}, 0.0};
     size_t color = 0;
     for (const auto& [key, runs] : groups) {
@@ -82,7 +84,10 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
         }
       }
       const SeriesStats s = aggregate(success, o.smooth), k = aggregate(steps, 0.0), sec_s = aggregate(seconds, 0.0);
-      const std::string legend = name + " (n=" + std::to_string(runs.size()) + ")";
+      size_t with_cpu = 0;
+      for (const auto* run : runs) with_cpu += d.cpu_timed.count(run->run_id);
+      const char* clock = with_cpu == runs.size() ? "CPU" : with_cpu == 0 ? "wall" : "CPU and wall";
+      const std::string legend = name + " (n=" + std::to_string(runs.size()) + ", " + clock + ")";
       // Points whose x is unknown (seconds before the first log period ended) are left out.
       Line ls{.label = legend, .color = c}, lt{.label = legend, .color = c};
       for (size_t i = 0; i < s.t.size(); ++i) {

@@ -78,31 +78,36 @@ Table config_differences(const ReportData& d) {
   return t;
 }
 
-// The trainer's phases (core/run/trainer.cpp) first, then any others a future trainer adds.
+// The trainer's phases (core/run/trainer.cpp) first, then any others a future trainer adds. The
+// cpu timing is not a phase (it spans them): it gets its own column after the shares.
 std::vector<std::string> phases(const ReportData& d) {
   std::vector<std::string> out = {"env", "generator_train", "imagine", "update", "eval"};
   for (const auto& [run, by_phase] : d.timings)
     for (const auto& [phase, s] : by_phase)
-      if (std::find(out.begin(), out.end(), phase) == out.end()) out.push_back(phase);
+      if (phase != kCpuTiming && std::find(out.begin(), out.end(), phase) == out.end()) out.push_back(phase);
   return out;
 }
 
 Table compute_split(const ReportData& d) {
   const auto names = phases(d);
   Table t{"timings", "Compute split",
-          "timings table: wall-clock seconds per run (mean over the group's runs that recorded timings), and each "
-          "phase's share of the total.",
+          "timings table: wall-clock seconds per run (mean over the group's runs that recorded timings), each "
+          "phase's share of the total, and the run process's CPU seconds (mean over the runs that recorded the "
+          "cpu timing; empty for runs made before it existed).",
           {"group", "runs"}, {}};
   for (const auto& p : names) t.columns.push_back(p + " (s)");
   t.columns.push_back("total (s)");
   for (const auto& p : names) t.columns.push_back(p + " %");
+  t.columns.push_back("cpu (s)");
   for (const auto& [g, runs] : runs_by_group(d, "", false)) {
     std::vector<double> sum(names.size(), 0.0);
-    int n = 0;
+    int n = 0, n_cpu = 0;
+    double cpu = 0.0;
     for (const auto* r : runs) {
       const auto it = d.timings.find(r->run_id);
       if (it == d.timings.end()) continue;
       ++n;
+      if (const auto c = it->second.find(kCpuTiming); c != it->second.end()) cpu += c->second, ++n_cpu;
       for (size_t i = 0; i < names.size(); ++i)
         if (const auto p = it->second.find(names[i]); p != it->second.end()) sum[i] += p->second;
     }
@@ -113,6 +118,7 @@ Table compute_split(const ReportData& d) {
     for (double s : sum) row.push_back(Cell::num(s, 3));
     row.push_back(Cell::num(total, 3));
     for (double s : sum) row.push_back(total > 0 ? Cell::pct(s / total, 1) : Cell::missing());
+    row.push_back(n_cpu > 0 ? Cell::num(cpu / n_cpu, 3) : Cell::missing());
     t.rows.push_back(std::move(row));
   }
   return t;

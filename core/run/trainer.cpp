@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <stdexcept>
 #include <string_view>
 
@@ -27,6 +28,14 @@ struct Diverged : std::runtime_error {
 };
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU seconds of this process (every thread of the run): unlike the phases' wall seconds, they do
+// not grow when the machine is oversubscribed, so runs measured on a busy machine compare.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 // The most policy updates per timestep a generator may ask for (advice.updates_per_step, ABI 1.3):
 // MBPO uses 20; a value beyond this is a generator's bug, not a setting.
@@ -92,6 +101,9 @@ struct Trainer::State {
   double period_env_s = 0, period_generator_train_s = 0, period_imagine_s = 0, period_update_s = 0,
          period_eval_s = 0;
   Clock::time_point start = Clock::now();
+  // Process CPU at the end of the last log period (in this process: after a resume, the first
+  // period's cpu timing counts from the resume).
+  double cpu_mark = process_cpu_seconds();
 
   State(const RunConfig& c, RunParts p, db::RunWriter& w, MetricAccumulator& m, const std::atomic<bool>* st,
         std::function<void(const Progress&)> prog, const CheckpointPlan* checkpoints)
@@ -386,6 +398,9 @@ struct Trainer::State {
     writer.timing(t, "imagine", period_imagine_s);
     writer.timing(t, "update", period_update_s);
     writer.timing(t, "eval", period_eval_s);
+    const double cpu_now = process_cpu_seconds();
+    writer.timing(t, "cpu", cpu_now - cpu_mark);  // not a phase: the period's CPU, all phases and the rest
+    cpu_mark = cpu_now;
     period_env_s = period_generator_train_s = period_imagine_s = period_update_s = period_eval_s = 0;
     writer.flush(env_steps);
     if (!diverged.empty() && tc.divergence_fails) throw Diverged(diverged + "; trainer.divergence_fails is set");

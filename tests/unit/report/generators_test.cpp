@@ -57,6 +57,22 @@ TEST_CASE("generators section: success against env steps and cumulative timed se
   CHECK(std::stod(mbpo[5]) == Approx(45.0));  // mean of 30 s and 60 s
   CHECK(std::stod(none[6]) == Approx(0.5));
   CHECK(std::stod(mbpo[6]) == Approx(1.0));
+  // Runs that recorded the trainer's cpu timing are measured by it, not by their phases' wall sum.
+  {
+    auto rw = db::Database::open(path);
+    rw.exec("INSERT INTO timings(run_id, timestep, phase, seconds) SELECT run_id, timestep, 'cpu', 0.5 FROM timings "
+            "WHERE phase = 'update' AND run_id IN (SELECT run_id FROM runs WHERE generator = 'none' AND env = 'nav')");
+  }
+  {
+    auto ro = db::Database::open(path, db::OpenMode::ReadOnly);
+    const auto data = report::load(ro, std::nullopt);
+    CHECK(data.cpu_timed.size() == 2);
+    const auto with_cpu = report::build_report(data, {});
+    for (const auto& x : with_cpu.tables)
+      if (x.id == "generators")
+        for (const auto& row : x.rows)
+          if (row[1].html_text() == "sac" && row[2].csv_text() == "300") CHECK(std::stod(row[5].csv_text()) == Approx(1.5));
+  }
   // --budget: evaluations up to that many env steps only.
   report::Options budget;
   budget.budget = 300;

@@ -221,9 +221,10 @@ TEST_CASE("report: runs with status (stale, failed), escaped text, config differ
 
   const Rows timings = test::table_rows(b.html, "timings");
   REQUIRE(!timings.empty());
-  // Baseline group (four runs, both envs): env 1, update 3, eval 0.5 seconds per run, total 4.5.
+  // Baseline group (four runs, both envs): env 1, update 3, eval 0.5 seconds per run, total 4.5;
+  // no run recorded the cpu timing.
   CHECK(timings[0] == std::vector<std::string>{"sac", "4", "1.000", "0.000", "0.000", "3.000", "0.500", "4.500",
-                                               "22.2%", "0.0%", "0.0%", "66.7%", "11.1%"});
+                                               "22.2%", "0.0%", "0.0%", "66.7%", "11.1%", "N/A"});
 }
 
 TEST_CASE("report: SIG's losses with the eps and tau lines from the config", "[report]") {

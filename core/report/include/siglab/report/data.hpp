@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,6 +89,9 @@ struct SwitchAblationRow {
   int mcac = -1, avm = -1;
 };
 
+// The trainer's per-period CPU timing: a row of `timings` that is not a phase (it spans them all).
+inline constexpr const char* kCpuTiming = "cpu";
+
 struct ReportData {
   std::string db_path;
   std::optional<std::string> experiment;             // the filter, if any
@@ -96,8 +100,10 @@ struct ReportData {
   std::map<int64_t, std::vector<EvalRound>> evals;    // run_id -> rounds by timestep
   std::map<int64_t, std::map<std::string, std::vector<Point>>> scalars;  // run_id -> LossKey name -> points
   std::map<int64_t, std::map<std::string, double>> timings;  // run_id -> phase -> total seconds
-  // run_id -> seconds in all timed phases up to each logged timestep (cumulative, in order)
+  // run_id -> seconds up to each logged timestep (cumulative, in order): the process's CPU seconds
+  // where the run recorded them (the timing `cpu`, kCpuTiming), else the wall seconds of its phases
   std::map<int64_t, std::vector<Point>> timed_seconds;
+  std::set<int64_t> cpu_timed;  // runs whose timed_seconds are CPU seconds
   std::vector<ReductionRow> reduction;
   std::vector<SwitchAblationRow> switch_ablation;
 };
