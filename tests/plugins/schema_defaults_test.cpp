@@ -10,6 +10,7 @@
 #include "extraction.hpp"
 #include "gqe.hpp"
 #include "lift.hpp"
+#include "mbpo.hpp"
 #include "navigation.hpp"
 #include "oefd.hpp"
 #include "push.hpp"
@@ -98,7 +99,7 @@ TEST_CASE("every built-in env built from {} reads exactly its schema's defaults"
   check_defaults<siglab::envs::Door>();
 }
 
-TEST_CASE("every built-in algorithm and SIG built from {} read exactly their schemas' defaults", "[plugins][config]") {
+TEST_CASE("every built-in algorithm and generator built from {} read exactly their schemas' defaults", "[plugins][config]") {
   const siglab::sdk::EnvSpec spec = task_spec();
   check_defaults<siglab::algorithms::Sac>(&spec);
   check_defaults<siglab::algorithms::Td3>(&spec);
@@ -106,6 +107,7 @@ TEST_CASE("every built-in algorithm and SIG built from {} read exactly their sch
   check_defaults<siglab::algorithms::Cql>(&spec);
   check_defaults<siglab::algorithms::Oefd>(&spec);
   check_defaults<siglab::sig::Sig>(&spec);
+  check_defaults<siglab::mbpo::Mbpo>(&spec);
 }
 
 TEST_CASE("what the defaults turn into is what the schema says: horizons, control_dt, batch sizes", "[plugins][config]") {
