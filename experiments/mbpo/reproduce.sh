@@ -14,6 +14,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+source "$root/experiments/tools/cpu_time.sh"
 run_sweep=1
 if [[ "${1:-}" == "--no-run" ]]; then run_sweep=0; shift; fi
 work=${1:-h2h-work}
@@ -59,8 +60,4 @@ total=$("$siglab" sweep expand "$sweep" | wc -l)
 finished=$("$siglab" query --db "$db" --csv \
   "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'h2h' AND r.status = 'finished'" | tail -1)
 echo "reproduce.sh: $finished of $total MBPO cells finished, ${#baseline[@]} comparison runs -> $out/docs/h2h/"
-times > "$work/.times"
-read -r user sys < <(tail -1 "$work/.times")
-awk -v u="$user" -v s="$sys" 'function sec(t, m) { split(t, m, "m"); return m[1] * 60 + m[2] }
-  BEGIN { printf "reproduce.sh: this invocation took %.2f CPU h (user %.1f s + system %.1f s, every process it ran)\n",
-          (sec(u) + sec(s)) / 3600, sec(u), sec(s) }'
+print_cpu_time reproduce.sh "$work"

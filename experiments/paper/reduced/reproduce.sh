@@ -16,6 +16,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
+source "$root/experiments/tools/cpu_time.sh"
 run_sweeps=1
 if [[ "${1:-}" == "--no-run" ]]; then run_sweeps=0; shift; fi
 work=${1:-reduced-work}
@@ -54,13 +55,8 @@ total=$(for s in "${sweeps[@]}"; do "$siglab" sweep expand "$s"; done | wc -l)
 finished=$("$siglab" query --db "$db" --csv \
   "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'reduced' AND r.status = 'finished'" | tail -1)
 echo "reproduce.sh: $finished of $total cells finished -> $out/docs/reduced/, $out/experiments/paper/reduced/runs.csv"
-# `times`, second line: user and system CPU of every child process this script waited for. Run in
-# this shell (a subshell's counts start at zero), through a file.
-times > "$work/.times"
-read -r user sys < <(tail -1 "$work/.times")
-awk -v u="$user" -v s="$sys" 'function sec(t, m) { split(t, m, "m"); return m[1] * 60 + m[2] }
-  BEGIN { printf "reproduce.sh: this invocation took %.2f CPU h (user %.1f s + system %.1f s, every process it ran)\n",
-          (sec(u) + sec(s)) / 3600, sec(u), sec(s) }'
+# User and system CPU of every child process this script waited for (experiments/tools/cpu_time.sh).
+print_cpu_time reproduce.sh "$work"
 # The cells' own time, also from earlier invocations (each run is one thread: its wall time is its
 # CPU time when the machine was not oversubscribed).
 hours=$("$siglab" query --db "$db" --csv \
