@@ -25,6 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// The reasons this file writes into a run row closed from outside its process (see
+// failure_reason and run_local): such a cell did not fail on its own and is always run again.
+constexpr const char* kKilledReason = "worker killed by signal ";
+constexpr const char* kAbandonedReason = "abandoned: its sweep stopped before the run ended";
+
 struct Worker {
   const Cell* cell;
   std::string db_path;
@@ -70,7 +75,7 @@ pid_t launch(const LocalOptions& o, const Cell& cell, const std::string& db_path
 std::string failure_reason(int status, const Worker& w, const std::string& log) {
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    const std::string why = "worker killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+    const std::string why = kKilledReason + std::to_string(sig) + " (" + strsignal(sig) + ")";
     // Its run row (if it got that far) still says running: nothing inside the process could
     // change it. Close it here, so the file tells the truth on its own.
     std::error_code ec;
@@ -110,14 +115,25 @@ std::string cell_log_path(const std::string& db_dir, const std::string& key) {
 }
 
 bool cell_finished(const std::string& db_path, const std::string& key) {
+  return cell_state(db_path, key) == CellState::Finished;
+}
+
+CellState cell_state(const std::string& db_path, const std::string& key) {
   std::error_code ec;
-  if (!fs::exists(db_path, ec)) return false;
+  if (!fs::exists(db_path, ec)) return CellState::NotRun;
+  db::CellRuns runs;
   try {
     const auto db = db::Database::open(db_path, db::OpenMode::ReadOnly);
-    return db::cell_runs(db, key).finished;
+    runs = db::cell_runs(db, key);
   } catch (const std::exception&) {
-    return false;  // unreadable or foreign: run the cell again (into the same file, which fails loudly)
+    return CellState::NotRun;  // unreadable or foreign: run the cell again (into the same file, which fails loudly)
   }
+  if (runs.finished) return CellState::Finished;
+  if (runs.attempts == 0) return CellState::NotRun;
+  const auto& why = runs.latest_reason;
+  const bool from_outside = why.starts_with(kKilledReason) || why.starts_with(kAbandonedReason);
+  // 'running' here is a run whose process is gone (only one sweep works in a directory at a time).
+  return runs.latest_status == "failed" && !from_outside ? CellState::FailedInRun : CellState::Stopped;
 }
 
 LocalReport run_local(const std::vector<Cell>& cells, const LocalOptions& o,
@@ -130,17 +146,21 @@ LocalReport run_local(const std::vector<Cell>& cells, const LocalOptions& o,
   std::deque<const Cell*> pending;
   for (const auto& c : cells) {
     const std::string path = cell_db_path(o.db_dir, c.key);
-    if (cell_finished(path, c.key)) {
+    const CellState state = cell_state(path, c.key);
+    if (state == CellState::Finished) {
       ++report.skipped;
       continue;
     }
-    std::error_code ec;
-    if (fs::exists(path, ec)) {
+    if (state == CellState::FailedInRun && o.skip_failed) {
+      ++report.skipped_failed;
+      continue;
+    }
+    if (state == CellState::Stopped) {
       // A run still 'running' here belongs to a sweep that was stopped or killed: only one sweep
       // works in a directory at a time, so its process is gone.
       try {
         auto db = db::Database::open(path);
-        db::fail_running_runs(db, c.key, "abandoned: its sweep stopped before the run ended");
+        db::fail_running_runs(db, c.key, kAbandonedReason);
       } catch (const std::exception&) {
       }
     }
@@ -153,7 +173,7 @@ LocalReport run_local(const std::vector<Cell>& cells, const LocalOptions& o,
   auto progress = [&] {
     Progress p;
     p.total = report.total;
-    p.skipped = report.skipped;
+    p.skipped = report.skipped + report.skipped_failed;
     p.finished = report.finished;
     p.failed = report.failed;
     p.running = running.size();

@@ -30,6 +30,7 @@ struct Options {
   int jobs = 1;
   std::vector<std::string> plugin_dirs;
   bool quiet = false;
+  bool skip_failed = false;
 };
 
 // Rewrites one line on a terminal; elsewhere (a log file) prints a line whenever a cell ends.
@@ -75,6 +76,7 @@ int run_sweep(const Options& o) {
   lo.siglab = self_executable();
   lo.jobs = o.jobs;
   lo.run_args = plugin_dir_args(o.plugin_dirs);
+  lo.skip_failed = o.skip_failed;
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
@@ -88,15 +90,21 @@ int run_sweep(const Options& o) {
   for (const auto& f : report.failures)
     std::cerr << "failed: cell " << f.index << " (" << f.cell << "): " << f.reason << "\n";
   if (!o.quiet) {
-    std::printf("sweep: %zu cells: %zu finished now, %zu skipped (finished before), %zu failed%s\n", report.total,
-                report.finished, report.skipped, report.failed,
+    const std::string failed_before =
+        report.skipped_failed > 0 ? ", " + std::to_string(report.skipped_failed) + " skipped (failed before)" : "";
+    std::printf("sweep: %zu cells: %zu finished now, %zu skipped (finished before)%s, %zu failed%s\n", report.total,
+                report.finished, report.skipped, failed_before.c_str(), report.failed,
                 report.interrupted ? ", interrupted (rerun to continue)" : "");
     std::printf("cpu: %s taken by this sweep's workers (%.4f CPU h; cells skipped as finished before not counted)\n",
                 sweep::format_cpu_time(report.cpu_seconds).c_str(), report.cpu_seconds / 3600);
     if (!report.failures.empty())
       std::printf("logs: %s/logs/<key>.log; rerun the same command to retry the failed cells\n", lo.db_dir.c_str());
+    if (report.skipped_failed > 0)
+      std::printf("without --skip-failed a rerun retries the %zu cell(s) that failed before\n", report.skipped_failed);
   }
-  int rc = report.interrupted ? kExitInterrupted : report.failed > 0 ? kExitRunFailed : kExitOk;
+  // A cell left alone as failed is still not done: the sweep did not succeed.
+  const bool any_failed = report.failed > 0 || report.skipped_failed > 0;
+  int rc = report.interrupted ? kExitInterrupted : any_failed ? kExitRunFailed : kExitOk;
   if (!o.merge.empty() && !report.interrupted) {
     std::vector<std::string> files;
     for (const auto& c : cells) {
@@ -120,6 +128,9 @@ Command add_sweep_run(CLI::App& sweep) {
   cmd->add_option("--merge", o->merge, "Afterwards, merge every cell's file into this database");
   cmd->add_option("--plugin-dir", o->plugin_dirs, "Also load plugins from this directory or file (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No progress or summary (failures are still listed)");
+  cmd->add_flag("--skip-failed", o->skip_failed,
+                "Leave alone the cells whose newest attempt failed in its own run (a divergence, a refused "
+                "config): it fails the same way again. Cells killed or stopped from outside still run");
   return {cmd, [o] { return run_sweep(*o); }};
 }
 

@@ -1,5 +1,6 @@
 // siglab sweep run: local workers, a cell that fails mid-run, cells that cannot start, a worker
-// killed with SIGKILL, and reruns that skip what finished and retry what did not.
+// killed with SIGKILL, and reruns that skip what finished and retry what did not (or, with
+// --skip-failed, leave alone what failed in its own run).
 #include <catch2/catch.hpp>
 
 #include "sqlite_rows.hpp"
@@ -89,6 +90,15 @@ TEST_CASE("a local sweep survives failing cells, and reruns skip the finished on
   CHECK_THAT(third.out, Catch::Contains("8 run(s) added") && Catch::Contains("integrity and foreign keys ok"));
   CHECK(query(dir.file("all.db"), "SELECT status, count(*), count(DISTINCT run_key) FROM runs GROUP BY status "
                                   "ORDER BY status") == Rows{{"failed", "4", "2"}, {"finished", "4", "4"}});
+
+  // 4. --skip-failed: the two cells that failed in their own runs are left alone (no third
+  //    attempt), and the sweep still says it did not succeed.
+  const auto fourth = with({"--plugin-dir", kFailingPlugins, "--skip-failed"});
+  CHECK(fourth.exit_code == 1);
+  CHECK_THAT(fourth.out, Catch::Contains("6 cells: 0 finished now, 4 skipped (finished before), 2 skipped (failed "
+                                         "before), 0 failed"));
+  CHECK_THAT(fourth.out, Catch::Contains("without --skip-failed a rerun retries the 2 cell(s)"));
+  CHECK(query_one(cell_db(dir, keys[5]), "SELECT count(*) FROM runs") == "2");
 }
 
 TEST_CASE("a worker killed with SIGKILL fails its cell with the signal, the others finish", "[e2e][sweep]") {
