@@ -16,6 +16,9 @@ namespace {
 // thread CPU time, obs/act 2/2 (Navigation), load average 4-6: siglab_algorithms_bench (updates;
 // GQE's window step from its 100k-buffer row: (n 32 - SAC) / 31), siglab_sig_bench 100 1
 // navigation (SIG), docs/performance-envs.md (env steps). docs/performance.md has the commands.
+// MBPO: siglab_mbpo_bench lift 20000 10 64 (docs/performance-mbpo.md), 7 members of 4x200: one
+// retrain of 10 epochs on 20,000 real rows (95.6 ms per env step x train_every 250), rollouts at
+// length 5 (68.8 ms per env step); its 20 policy updates per step are priced as updates.
 const char* const kBuiltin = R"json({
   "machine": "Intel Xeon (Sapphire Rapids class, AVX-512) VM, 1 thread, 2026-12-18, obs/act 2/2",
   "update_ms": {
@@ -30,7 +33,8 @@ const char* const kBuiltin = R"json({
   "window_step_ms": {"gqe": {"256x256": 0.69, "64x64": 0.087}},
   "env_step_us": {"navigation": 0.1, "extraction": 200, "push": 240, "lift": 300, "door": 400, "pendulum": 1},
   "act_us": {"256x256": 2.9, "64x64": 0.7},
-  "generator_ms": {"sig": {"256x256": {"train": 2.9, "imagine": 0.73}}}
+  "generator_ms": {"sig": {"256x256": {"train": 2.9, "imagine": 0.73}},
+                   "mbpo": {"200x200x200x200": {"train": 23900, "imagine": 68.8, "train_every": 250}}}
 })json";
 
 std::string widths_key(const std::vector<int>& hidden) {
@@ -107,8 +111,9 @@ json load_costs(const std::string& path) {
 
 CellEstimate estimate(const CellWork& w, const json& costs) {
   CellEstimate e;
-  // Updates: one per timestep once learning starts, plus the pretraining ones.
-  e.updates = double(std::max<int64_t>(0, w.total_timesteps - w.learning_starts)) + w.pretrain_updates;
+  // Updates: updates_per_step per timestep once learning starts, plus the pretraining ones.
+  e.updates = double(std::max<int64_t>(0, w.total_timesteps - w.learning_starts)) * std::max(1u, w.updates_per_step) +
+              w.pretrain_updates;
   const std::string& algo = w.algorithm;
   double per_update = lookup(section(costs, "update_ms", algo), w.hidden, "update of " + algo, e);
   if (w.seq_len > 1) per_update += (w.seq_len - 1) * lookup(section(costs, "window_step_ms", algo), w.hidden,
@@ -140,13 +145,16 @@ CellEstimate estimate(const CellWork& w, const json& costs) {
   if (!w.generator.empty()) {
     const json& g = section(costs, "generator_ms", w.generator);
     json train = json::object(), imagine = json::object();
+    uint32_t cadence = 1;
     for (const auto& [k, v] : g.items()) {
       train[k] = v.value("train", 0.0);
       imagine[k] = v.value("imagine", 0.0);
+      cadence = v.value("train_every", cadence);
     }
+    if (w.generator_train_every > 0) cadence = w.generator_train_every;
     const double t = lookup(train, w.generator_hidden, "update of generator " + w.generator, e);
     const double i = train.empty() ? 0.0 : lookup(imagine, w.generator_hidden, "imagination", e);
-    e.generator_s = double(w.total_timesteps) * (t / std::max(1u, w.generator_train_every) + i) / 1e3;
+    e.generator_s = double(w.total_timesteps) * (t / std::max(1u, cadence) + i) / 1e3;
   }
   return e;
 }

@@ -3,6 +3,7 @@
 #include <siglab/run/run_config.hpp>
 #include <siglab/run/session.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -34,9 +35,12 @@ sweep::CellWork cell_work(const json& cell_config, const plugin::Registry& regis
   if (c.generator) {
     w.generator = c.generator->name;
     w.generator_hidden = widths(c.generator->config);
-    w.generator_train_every = c.generator->config.value("train_every", 1u);
+    w.generator_train_every = c.generator->config.value("train_every", 0u);
   }
   const run::TrainerConfig& t = c.trainer;
+  // What the generator asks of the host at the first timestep: MBPO's 20 policy updates per step.
+  if (parts.generator != nullptr)
+    w.updates_per_step = std::max(1u, parts.generator->advise(t.learning_starts).updates_per_step);
   w.total_timesteps = t.total_timesteps;
   w.learning_starts = t.learning_starts;
   w.eval_every = t.eval_every;

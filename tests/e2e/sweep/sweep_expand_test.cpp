@@ -47,6 +47,15 @@ TEST_CASE("sweep expand --estimate: each cell's CPU time from a cost table, what
   CHECK_THAT(r.out, Catch::Contains("costs: e2e table"));
   CHECK_THAT(r.out, !Catch::Contains("\"key\""));  // the manifest went to the file only
   CHECK(manifest_keys(dir.file("m.jsonl")).size() == 2);
+  // A generator's advice counts: MBPO asks for 20 policy updates per timestep (2,000 x 20 x 10 ms,
+  // plus the same env steps; the table prices no MBPO training here, and says so).
+  const auto with_mbpo = write_sweep(
+      dir, nlohmann::json::parse(R"({"algorithm": ["sac"], "generator": ["none", "mbpo"]})"), 2000, "mbpo.json");
+  const auto m = run_siglab({"sweep", "expand", with_mbpo, "--estimate", "--costs", dir.file("costs.json")});
+  REQUIRE(m.exit_code == 0);
+  CHECK_THAT(m.out, Catch::Contains("cell 0: 23 CPU s"));
+  CHECK_THAT(m.out, Catch::Contains("cell 1: 6.7 CPU min"));
+  CHECK_THAT(m.out, Catch::Contains("note: no benchmarked cost for update of generator mbpo"));
   const auto missing = run_siglab({"sweep", "expand", sweep, "--estimate", "--costs", dir.file("none.json")});
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.out, Catch::Contains("none.json"));

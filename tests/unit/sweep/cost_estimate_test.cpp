@@ -16,7 +16,8 @@ const nlohmann::json kCosts = nlohmann::json::parse(R"({
   "window_step_ms": {"gqe": {"256x256": 0.5}},
   "env_step_us": {"lift": 100},
   "act_us": {"256x256": 2},
-  "generator_ms": {"sig": {"256x256": {"train": 3.0, "imagine": 1.0}}}
+  "generator_ms": {"sig": {"256x256": {"train": 3.0, "imagine": 1.0}},
+                   "mbpo": {"200x200": {"train": 1000.0, "imagine": 2.0, "train_every": 250}}}
 })");
 
 sweep::CellWork sac_on_lift() {
@@ -80,6 +81,23 @@ TEST_CASE("estimate: the switch schedule, demos, the generator and its train_eve
   CHECK(sweep::estimate(w, kCosts).generator_s == Approx(10000 * 4.0 / 1e3));
   w.generator_train_every = 2;
   CHECK(sweep::estimate(w, kCosts).generator_s == Approx(10000 * 2.5 / 1e3));
+}
+
+TEST_CASE("estimate: a generator's own cadence and the policy updates it asks for", "[sweep][estimate]") {
+  sweep::CellWork w = sac_on_lift();
+  w.generator = "mbpo";
+  w.generator_hidden = {200, 200};
+  // Not set in the cell: the table's cadence (a retrain every 250 timesteps), rollouts every one.
+  CHECK(sweep::estimate(w, kCosts).generator_s == Approx(10000 * (1000.0 / 250 + 2.0) / 1e3));
+  w.generator_train_every = 1000;
+  CHECK(sweep::estimate(w, kCosts).generator_s == Approx(10000 * (1000.0 / 1000 + 2.0) / 1e3));
+  const double one = sweep::estimate(w, kCosts).update_s;
+  w.updates_per_step = 20;
+  const sweep::CellEstimate twenty = sweep::estimate(w, kCosts);
+  CHECK(twenty.updates == Approx(10000 * 20));
+  CHECK(twenty.update_s == Approx(20 * one));
+  w.pretrain_updates = 500;  // pretraining is not multiplied
+  CHECK(sweep::estimate(w, kCosts).updates == Approx(10000 * 20 + 500));
 }
 
 TEST_CASE("estimate: what the table lacks counts as 0 and is noted, and the built-in table parses", "[sweep][estimate]") {

@@ -8,7 +8,10 @@
 //    "window_step_ms": {"<algorithm>": {"<hidden>": ms per window step beyond the first}},
 //    "env_step_us": {"<env>": us per step},
 //    "act_us":      {"<hidden>": us per action on one observation},
-//    "generator_ms": {"<generator>": {"<hidden>": {"train": ms per update, "imagine": ms per timestep}}}}
+//    "generator_ms": {"<generator>": {"<hidden>": {"train": ms per training call, "imagine": ms per timestep,
+//                                                  "train_every": the plugin's own cadence (default 1)}}}}
+// A generator's "train_every" in the table is the timesteps between its training calls when the cell's
+// config does not set it (SIG trains every timestep, MBPO every 250).
 // A width not in the table scales from the nearest listed one by the ratio of multiply-adds, a
 // batch by its ratio to the table's. What it cannot know it assumes and says: an adaptive switch
 // is taken never to happen (an upper bound on env steps).
@@ -31,7 +34,8 @@ struct CellWork {
   uint32_t horizon = 0;               // env steps per episode at most
   std::string generator;              // "" when none
   std::vector<int> generator_hidden;  // generator.config.hidden
-  uint32_t generator_train_every = 1;
+  uint32_t generator_train_every = 0;  // generator.config.train_every; 0: not set (the table's cadence)
+  uint32_t updates_per_step = 1;       // policy updates per timestep (a generator's advice may raise it)
   int64_t total_timesteps = 0, learning_starts = 0, eval_every = 0, eval_episodes = 0, demo_episodes = 0;
   std::string switch_mode = "never";  // never | fixed | adaptive
   int64_t switch_at = 0;
