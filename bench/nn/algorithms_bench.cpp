@@ -1,7 +1,8 @@
 // siglab_algorithms_bench: the update rate of the algorithm classes at the spec's defaults
 // and at the sizes the Navigation curves use (docs/results.md); prints figures, asserts nothing.
 //
-//   siglab_algorithms_bench [--quick] [--only ALGO]     (ALGO: sac, td3, gqe, oefd or cql)
+//   siglab_algorithms_bench [--quick] [--only ALGO] [--hidden W]
+//     ALGO: sac, td3, gqe, oefd or cql; W: 256 or 64 (only that width, e.g. under perf record)
 //
 // One thread, CPU time of this thread (a loaded machine slows the wall clock, not this figure
 // much; run it on an idle one anyway). Synthetic batches: windows are all valid (the GQE worst
@@ -25,6 +26,7 @@ namespace {
 
 bool quick = false;
 std::string only;  // run only this algorithm's rows (empty: all)
+int only_width = 0;  // run only this hidden width (0: both)
 bool wanted(const char* algo) { return only.empty() || only == algo; }
 
 double thread_seconds() {
@@ -119,6 +121,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--quick") quick = true;
     else if (std::string(argv[i]) == "--only" && i + 1 < argc) only = argv[++i];
+    else if (std::string(argv[i]) == "--hidden" && i + 1 < argc) only_width = std::stoi(argv[++i]);
   }
   std::printf("# siglab algorithms bench (1 thread, thread CPU time)\n");
   std::printf("%-5s %-38s %-6s %10s %10s\n", "algo", "setting", "obs/act", "ms/update", "updates/s");
@@ -127,6 +130,7 @@ int main(int argc, char** argv) {
     const int od = d[0], ad = d[1];
     int64_t t = 0;
     for (const std::vector<int>& hidden : {std::vector<int>{256, 256}, std::vector<int>{64, 64}}) {
+      if (only_width > 0 && hidden[0] != only_width) continue;
       const std::string h = std::to_string(hidden[0]) + "/" + std::to_string(hidden[1]);
       algorithms::SacConfig sc = algorithms::SacConfig::defaults();
       sc.hidden = hidden;
