@@ -151,6 +151,20 @@ void Door::demo_act(std::span<float> act) {
   }
 }
 
+void Door::bound_object_obs(sdk::EnvSpec& s) const {
+  // The panel and the lever turn about the hinge (placed within 1 cm of kHinge): every point of
+  // them stays within 0.5 m of it. The differences to the TCP span that box and tcp_box(). The
+  // angles lie between their stops (0 and kHingeMax, kHandleMax), with 0.05 rad of margin.
+  const odekit::Workspace parts{{kHinge[0] - 0.5, kHinge[1] - 0.5, kHinge[2] - 0.5},
+                                {kHinge[0] + 0.5, kHinge[1] + 0.5, kHinge[2] + 0.5}};
+  odekit::bound_point(s, 0, parts);
+  odekit::bound_point(s, 3, parts);
+  odekit::bound_difference(s, 6, parts, tcp_box());
+  odekit::bound_difference(s, 9, parts, tcp_box());
+  s.bound_obs(12, 1, -0.05f, float(kHingeMax) + 0.05f);
+  s.bound_obs(13, 1, -0.05f, float(kHandleMax) + 0.05f);
+}
+
 void Door::observe(std::span<float> obs) const {
   // Object state (14): door position, handle position, door - TCP, handle - TCP, hinge angle,
   // handle angle; then proprio (32).

@@ -61,6 +61,7 @@ class Door final : public odekit::ArmEnv {
   void before_substep() override;
   void after_substep() override;
   const odekit::Workspace& workspace() const override { return door_workspace(); }
+  void bound_object_obs(sdk::EnvSpec& s) const override;
   void build_scene(const odekit::panda::Joints& q, const odekit::Vec3& offset, double yaw);
   // The hand's orientation for holding the lever at handle angle phi with the door at theta.
   Eigen::Quaterniond grip_orientation(double theta, double phi) const;

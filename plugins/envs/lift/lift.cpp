@@ -116,6 +116,16 @@ void Lift::load_state(std::span<const uint8_t> bytes) {
   finish_load();
 }
 
+void Lift::bound_object_obs(sdk::EnvSpec& s) const {
+  // The cube rests on the table top (a plane) or is held above it: within 0.5 m of the workspace
+  // in x and y, and from just under the top to 0.6 m above it. TCP - cube: the two boxes' spread.
+  const odekit::Workspace& w = kWorkspace;
+  const odekit::Workspace cube{{w.lo[0] - 0.5, w.lo[1] - 0.5, kTableTop - 0.05}, {w.hi[0] + 0.5, w.hi[1] + 0.5, kTableTop + 0.6}};
+  odekit::bound_point(s, 0, cube);
+  s.bound_obs(3, 4, -1.0f, 1.0f);
+  odekit::bound_difference(s, 7, tcp_box(), cube);
+}
+
 void Lift::observe(std::span<float> obs) const {
   // Object state (10): cube position, cube quaternion (x, y, z, w), TCP - cube; then proprio (32).
   const odekit::Vec3 c = odekit::position(cube_.body);

@@ -39,6 +39,7 @@ class Lift final : public odekit::ArmEnv {
   bool success() const override;
   bool objects_finite() const override { return odekit::finite_state(cube_.body); }
   const odekit::Workspace& workspace() const override { return lift_workspace(); }
+  void bound_object_obs(sdk::EnvSpec& s) const override;
   void build_scene(const odekit::panda::Joints& q, const odekit::Vec3& cube_pos, double yaw);
 
   odekit::Box cube_{};

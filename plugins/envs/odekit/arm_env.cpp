@@ -26,17 +26,23 @@ siglab::sdk::EnvSpec ArmEnv::spec() const {
   s.demo_episodes = 100;  // the MCAC paper's count for this task (Wilcox et al. 2022)
   s.control_dt = config_.substeps * config_.dt;
   // Proprio (the last 32): cos(q), sin(q), q' (held within the speed limits by odekit/stops, up
-  // to float rounding: 1e-3 of margin), the eef position (unbounded), its quaternion, the finger
-  // openings (held in [0, 0.04]) and their speeds (unbounded). The object part is left unbounded.
+  // to float rounding: 1e-3 of margin), the TCP position (tcp_box()), its quaternion, the finger
+  // openings (held in [0, 0.04]) and their speeds (servoed at 0.2 m/s at most; 0.5 leaves room
+  // for contacts). The task bounds its object part (bound_object_obs).
   const uint32_t proprio = obs_dim_ - 32;
   s.bound_obs(proprio, 14, -1.0f, 1.0f);
   using panda::kDof, panda::kMaxSpeed, panda::kFingerTravel;
   for (uint32_t j = 0; j < kDof; ++j)
     s.bound_obs(proprio + 14 + j, 1, -float(kMaxSpeed[j]) - 1e-3f, float(kMaxSpeed[j]) + 1e-3f);
+  bound_point(s, proprio + 21, tcp_box());
   s.bound_obs(proprio + 24, 4, -1.0f, 1.0f);
   s.bound_obs(proprio + 28, 2, -1e-4f, float(kFingerTravel) + 1e-4f);
+  s.bound_obs(proprio + 30, 2, -2.0f, 2.0f);
+  bound_object_obs(s);
   return s;
 }
+
+Workspace ArmEnv::tcp_box() const { return widened(workspace(), kTcpSlack); }
 
 void ArmEnv::make_world() { world_ = std::make_unique<World>(world_params_, &host_); }
 

@@ -43,6 +43,12 @@ class ArmEnv : public siglab::sdk::Env {
   virtual void before_substep() {}
   virtual void after_substep() {}
   virtual const Workspace& workspace() const = 0;
+  // Declares the bounds of the task's object part (entries before the proprio), loose but
+  // physical, so that a model's imagined states cannot run away (SIG and MBPO clamp to them).
+  virtual void bound_object_obs(siglab::sdk::EnvSpec& s) const = 0;
+  // Where the TCP can be: the workspace (its target box) widened by kTcpSlack for lag and contact.
+  Workspace tcp_box() const;
+  static constexpr double kTcpSlack = 0.2;  // [m]
 
   // Throws SIGLAB_E_BAD_STATE before reset or after the episode ended.
   void require_running(const char* what) const;

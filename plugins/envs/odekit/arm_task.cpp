@@ -73,4 +73,16 @@ void act_toward(const Arm& arm, const Eigen::Vector3d& goal, const Eigen::Quater
   act[6] = static_cast<float>(std::clamp(gripper, -1.0, 1.0));
 }
 
+void bound_point(siglab::sdk::EnvSpec& s, uint32_t first, const Workspace& b) {
+  for (uint32_t i = 0; i < 3; ++i) s.bound_obs(first + i, 1, float(b.lo[i]), float(b.hi[i]));
+}
+
+void bound_difference(siglab::sdk::EnvSpec& s, uint32_t first, const Workspace& a, const Workspace& b) {
+  for (uint32_t i = 0; i < 3; ++i) s.bound_obs(first + i, 1, float(a.lo[i] - b.hi[i]), float(a.hi[i] - b.lo[i]));
+}
+
+Workspace widened(const Workspace& b, double m) {
+  return {{b.lo[0] - m, b.lo[1] - m, b.lo[2] - m}, {b.hi[0] + m, b.hi[1] + m, b.hi[2] + m}};
+}
+
 }  // namespace odekit

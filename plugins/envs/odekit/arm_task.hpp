@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <siglab/sdk/random.hpp>
+#include <siglab/sdk/types.hpp>
 
 #include <functional>
 #include <span>
@@ -53,6 +54,13 @@ Vec3 mount_base(const Vec3& tcp);
 struct Workspace {
   Vec3 lo, hi;  // TCP target box, world frame [m]
 };
+
+// Observation bounds of three entries from `first`: a point in box b, or the difference a - b of
+// points in boxes a and b (each axis from a.lo - b.hi to a.hi - b.lo).
+void bound_point(siglab::sdk::EnvSpec& s, uint32_t first, const Workspace& b);
+void bound_difference(siglab::sdk::EnvSpec& s, uint32_t first, const Workspace& a, const Workspace& b);
+// b widened by m on every side.
+Workspace widened(const Workspace& b, double m);
 
 // Applies an action (7 values, already in [-1, 1]) to the arm's pose target and gripper command.
 void apply_arm_action(Arm& arm, std::span<const float> act, const Workspace& ws);

@@ -37,8 +37,18 @@ Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi) {
   return {std::clamp(v[0], lo[0], hi[0]), std::clamp(v[1], lo[1], hi[1]), std::clamp(v[2], lo[2], hi[2])};
 }
 
-void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks) {
-  for (uint32_t b = 0; b < blocks; ++b) spec.bound_obs(6 + 7 * b + 3, 4, -1.0f, 1.0f);
+void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks, const Vec3& palm_low, const Vec3& palm_high) {
+  constexpr double kPalmSlack = 0.05;
+  for (uint32_t i = 0; i < 3; ++i)
+    spec.bound_obs(i, 1, float(palm_low[i] - kPalmSlack), float(palm_high[i] + kPalmSlack));
+  spec.bound_obs(3, 1, -1.0f, 1.0f);
+  spec.bound_obs(4, 2, -0.01f, 0.05f);
+  for (uint32_t b = 0; b < blocks; ++b) {
+    const uint32_t at = 6 + 7 * b;
+    spec.bound_obs(at, 2, -1.0f, 1.0f);
+    spec.bound_obs(at + 2, 1, -0.05f, 0.6f);
+    spec.bound_obs(at + 3, 4, -1.0f, 1.0f);
+  }
 }
 
 }  // namespace odekit

@@ -27,9 +27,13 @@ void run_control_step(World& world, Gripper& gripper, const Vec3& from, const Ve
 // block in the world frame. out.size() must be 6 + 7 * blocks.size().
 void write_tabletop_obs(const Gripper& gripper, std::span<const Box> blocks, std::span<float> out);
 
-// The bounds of that layout the physics guarantees: each block's quaternion entries in [-1, 1];
-// positions are left unbounded.
-void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks);
+// The bounds of that layout, loose but physical, so that a model's imagined states (SIG, MBPO
+// clamp to them) cannot run away: the palm offset within its target limits (palm_low, palm_high,
+// relative to its start) plus 5 cm of lag or overshoot; the unused entry and the fingers within
+// [-1, 1] and [-0.01, 0.05] m; each block's position within 1 m of the table's centre in x and y
+// (the walled table is +-0.6 x +-0.45; a carried block can leave it over a wall) and between
+// -0.05 and 0.6 m in z (the palm reaches 0.25 m); each quaternion entry in [-1, 1].
+void bound_tabletop_obs(siglab::sdk::EnvSpec& spec, uint32_t blocks, const Vec3& palm_low, const Vec3& palm_high);
 
 // Clips v to [lo, hi] per coordinate.
 Vec3 clip(const Vec3& v, const Vec3& lo, const Vec3& hi);

@@ -35,7 +35,7 @@ siglab::sdk::EnvSpec TabletopEnv::spec() const {
   s.act_high.assign(task_.act_dim, 1.0f);
   s.has_demonstrator = true;
   s.control_dt = substeps_ * dt_;
-  bound_tabletop_obs(s, 3);  // the 27-value layout: the palm and three blocks
+  bound_tabletop_obs(s, 3, task_.low, task_.high);  // the 27-value layout: the palm and three blocks
   task_spec(s);
   return s;
 }

@@ -90,6 +90,8 @@ TEMPLATE_TEST_CASE("arm task: observations stay inside the bounds the spec decla
   CEnv env(siglab::sdk::detail::env_table<TestType>());
   REQUIRE(env.ok());
   REQUIRE(env.spec().obs_low != nullptr);
-  CHECK(siglab::test::obs_bounds_violation(env, 10, false) == "");
+  // Every entry is bounded: a model's imagined states (SIG, MBPO) are clamped to these.
+  CHECK(siglab::test::first_unbounded_entry(env.spec()) == -1);
+  CHECK(siglab::test::obs_bounds_violation(env, 40, false) == "");
   CHECK(siglab::test::obs_bounds_violation(env, 3, true) == "");
 }

@@ -4,6 +4,7 @@
 #include <siglab/sdk/plugin.hpp>
 #include <siglab/sdk/random.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <span>
 #include <stdexcept>
@@ -139,6 +140,15 @@ void play_episodes(CEnv& env, int episodes, bool demo, uint64_t first_seed, OnSt
     } while (!env.ended());
     on_end();
   }
+}
+
+// The first observation entry whose declared bound is infinite on either side, or -1 (also -1
+// when the spec declares no bounds: the caller checks that separately).
+inline int first_unbounded_entry(const siglab_env_spec& spec) {
+  if (spec.obs_low == nullptr || spec.obs_high == nullptr) return -1;
+  for (uint32_t i = 0; i < spec.obs_dim; ++i)
+    if (!std::isfinite(spec.obs_low[i]) || !std::isfinite(spec.obs_high[i])) return static_cast<int>(i);
+  return -1;
 }
 
 // The first observation entry outside the bounds the spec declares (ABI 1.2), as "entry i = v at
