@@ -7,7 +7,7 @@
 #
 #   experiments/mbpo/reproduce.sh [--no-run] [WORK_DIR] [REDUCED_WORK_DIR]
 #
-# WORK_DIR (default h2h-work) holds the MBPO cells and the merged h2h.db; REDUCED_WORK_DIR (default
+# WORK_DIR (default h2h-work) holds the sweep's cells (MBPO, and SIG on Lift) and the merged h2h.db; REDUCED_WORK_DIR (default
 # reduced-work) is issue 16's. Environment: SIGLAB (the executable; default build/bin/siglab),
 # SIGLAB_RUN (the frozen build that runs the cells, default SIGLAB), SIGLAB_JOBS (default 2),
 # SIGLAB_WRITEUP (default the repository: docs/h2h/, docs/images/h2h/).
@@ -30,18 +30,20 @@ done
 mkdir -p "$work/cells"
 (( run_sweep )) && "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
 
-# The comparison runs: issue 16's cells on the tasks the sweep covers, with no generator or SIG's
-# adaptive switch at its default reward model (levels) and with AVM (the full-SIG rows).
+# The comparison runs: issue 16's cells on Navigation with no generator or SIG's adaptive switch at
+# its default reward model (levels) and with AVM (the full-SIG rows), and on Lift with no generator.
+# Lift's SIG runs are the sweep's own: issue 16's ran before Lift bounded every observation entry.
 db="$work/h2h.db"
 rm -f "$db" "$db-wal" "$db-shm"
 shopt -s nullglob
 cells=("$work"/cells/cells/*.db)
-(( ${#cells[@]} > 0 )) || { echo "reproduce.sh: no MBPO cell files in $work/cells/cells yet" >&2; exit 1; }
+(( ${#cells[@]} > 0 )) || { echo "reproduce.sh: no head-to-head cell files in $work/cells/cells yet" >&2; exit 1; }
 "$siglab" merge "$db" "${cells[@]}"
 baseline=()
 for f in "$reduced"/cells/cells/*.db; do
-  keep=$("$siglab" query --db "$f" --csv "SELECT count(*) FROM runs WHERE env IN ('navigation', 'lift') AND algorithm = 'sac'
-    AND (generator = 'none' AND switch_mode = 'never' OR generator = 'sig' AND switch_mode = 'adaptive'
+  keep=$("$siglab" query --db "$f" --csv "SELECT count(*) FROM runs WHERE algorithm = 'sac'
+    AND (env IN ('navigation', 'lift') AND generator = 'none' AND switch_mode = 'never'
+         OR env = 'navigation' AND generator = 'sig' AND switch_mode = 'adaptive'
          AND COALESCE(json_extract(config_json, '$.generator.config.rim'), 'levels') = 'levels'
          AND COALESCE(json_extract(config_json, '$.generator.config.avm'), 1) = 1)" | tail -1)
   [[ "$keep" != "0" ]] && baseline+=("$f")
@@ -59,5 +61,5 @@ cp "$work/csv/generators.csv" "$out/docs/h2h/generators.csv"
 total=$("$siglab" sweep expand "$sweep" | wc -l)
 finished=$("$siglab" query --db "$db" --csv \
   "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'h2h' AND r.status = 'finished'" | tail -1)
-echo "reproduce.sh: $finished of $total MBPO cells finished, ${#baseline[@]} comparison runs -> $out/docs/h2h/"
+echo "reproduce.sh: $finished of $total head-to-head cells finished, ${#baseline[@]} comparison runs -> $out/docs/h2h/"
 print_cpu_time reproduce.sh "$work"

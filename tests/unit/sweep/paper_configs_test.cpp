@@ -6,6 +6,7 @@
 #include <siglab/sweep/sweep_file.hpp>
 
 #include <filesystem>
+#include <vector>
 #include <map>
 #include <set>
 #include <string>
@@ -112,7 +113,11 @@ TEST_CASE("every cell of the reduced-scale sweeps runs 64/64 networks, whichever
 
 TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its task", "[sweep][paper][sig]") {
   int sweeps = 0, sig_cells = 0, less_cells = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(kPaper)) {
+  // The paper's sweeps, and the MBPO head-to-head's SIG cells (experiments/mbpo).
+  std::vector<std::filesystem::directory_entry> files;
+  for (const std::string& dir : {kPaper, std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments/mbpo/"})
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) files.push_back(entry);
+  for (const auto& entry : files) {
     const std::string name = entry.path().filename().string();
     if (name.size() < 11 || name.substr(name.size() - 11) != ".sweep.json") continue;
     ++sweeps;
@@ -128,7 +133,7 @@ TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its t
       }
     }
   }
-  CHECK(sweeps >= 6);  // the five paper sweeps and those under reduced/
+  CHECK(sweeps >= 7);  // the five paper sweeps, those under reduced/ and the head-to-head
   CHECK(sig_cells > 0);
   CHECK(less_cells > 0);
   // The standalone per-task configs agree with table 1 too.
