@@ -163,6 +163,7 @@ void load_platforms(const db::Database& db, ReportData& d) {
     p.build_type = j.value("build_type", "");
     p.flags = j.value("flags", "");
     p.march_native = j.value("march_native", "");
+    p.git_revision = j.value("git_revision", "");
     p.native = j.value("native", false);
     auto& list = it->second->platforms;
     if (list.empty() || !(list.back() == p)) list.push_back(std::move(p));

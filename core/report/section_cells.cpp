@@ -164,12 +164,13 @@ std::string joined(const std::vector<Platform>& ps, std::string Platform::*field
 Table run_results(const ReportData& d) {
   Table t{"run_results", "Every run: its cell, result, and the CPU and build it ran on",
           "One row per run. final success = the last evaluation round's success rate; kappa = env steps at the end; "
-          "T_sig = first switch timestep. cpu, compiler, build and flags come from the run's platform events (one per "
-          "start or resume; ' | ' between parts that ran elsewhere); empty for runs recorded before siglab wrote them. "
+          "T_sig = first switch timestep. cpu, compiler, build, flags and git_revision (the commit the executable was "
+          "built from) come from the run's platform events (one per start or resume; ' | ' between parts that ran "
+          "elsewhere or with another build); empty for runs recorded before siglab wrote them. "
           "With native = 1 (-march=native) the same seed gives the same numbers only on the same CPU model and build.",
           {"run_key", "run_id", "experiment", "group", "task", "seed", "status", "final success", "reached",
            "env steps to threshold", "T_sig", "kappa", "T_task", "cpu", "compiler", "build_type", "native",
-           "march_native", "flags"},
+           "march_native", "flags", "git_revision"},
           {}};
   for (const auto& r : d.runs) {
     const auto s = final_eval(d, r, true);
@@ -184,7 +185,8 @@ Table run_results(const ReportData& d) {
                       Cell::str(joined(r.platforms, &Platform::cpu)), Cell::str(joined(r.platforms, &Platform::compiler)),
                       Cell::str(joined(r.platforms, &Platform::build_type)), Cell::str(native),
                       Cell::str(joined(r.platforms, &Platform::march_native)),
-                      Cell::str(joined(r.platforms, &Platform::flags))});
+                      Cell::str(joined(r.platforms, &Platform::flags)),
+                      Cell::str(joined(r.platforms, &Platform::git_revision))});
   }
   return t;
 }

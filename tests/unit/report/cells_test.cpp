@@ -209,12 +209,14 @@ TEST_CASE("cells: run_results names each run's CPU and build from its platform e
     const std::string ev = "INSERT INTO events(run_id, timestep, env_steps, kind, payload) VALUES (" +
                            std::to_string(a) + ", ";
     db.exec(ev + "0, 0, 'platform', '{\"cpu\":\"CPU A\",\"compiler\":\"GNU 12.2.0\",\"build_type\":\"Release\","
-                 "\"native\":true,\"march_native\":\"znver4\",\"flags\":\"-O3 -march=native\"}')");
+                 "\"native\":true,\"march_native\":\"znver4\",\"flags\":\"-O3 -march=native\","
+                 "\"git_revision\":\"abc123\"}')");
     // A resume on the same machine adds nothing; one elsewhere adds a part.
     db.exec(ev + "200, 200, 'platform', '{\"cpu\":\"CPU A\",\"compiler\":\"GNU 12.2.0\",\"build_type\":\"Release\","
-                 "\"native\":true,\"march_native\":\"znver4\",\"flags\":\"-O3 -march=native\"}')");
+                 "\"native\":true,\"march_native\":\"znver4\",\"flags\":\"-O3 -march=native\","
+                 "\"git_revision\":\"abc123\"}')");
     db.exec(ev + "300, 300, 'platform', '{\"cpu\":\"CPU B\",\"compiler\":\"GNU 12.2.0\",\"build_type\":\"Release\","
-                 "\"native\":false,\"march_native\":\"\",\"flags\":\"-O3\"}')");
+                 "\"native\":false,\"march_native\":\"\",\"flags\":\"-O3\",\"git_revision\":\"def456\"}')");
   }
   const auto r = build(path);
   const auto& t = table(r, "run_results");
@@ -223,6 +225,7 @@ TEST_CASE("cells: run_results names each run's CPU and build from its platform e
   CHECK(first[column(t, "cpu")].html_text() == "CPU A | CPU B");
   CHECK(first[column(t, "native")].html_text() == "1 | 0");
   CHECK(first[column(t, "flags")].html_text() == "-O3 -march=native | -O3");
+  CHECK(first[column(t, "git_revision")].html_text() == "abc123 | def456");
   CHECK(first[column(t, "final success")].html_text() == "1.00");
   // A run from before the event: empty, not made up.
   CHECK(t.rows[1][column(t, "cpu")].html_text().empty());

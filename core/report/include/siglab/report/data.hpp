@@ -34,7 +34,7 @@ struct GroupKey {
 // Where a run ran, from its `platform` events (the host writes one at the start and one at every
 // resume): the CPU and build of each part. Empty for runs recorded before the event existed.
 struct Platform {
-  std::string cpu, compiler, build_type, flags, march_native;
+  std::string cpu, compiler, build_type, flags, march_native, git_revision;
   bool native = false;
   bool operator==(const Platform&) const = default;
 };
