@@ -8,8 +8,10 @@
 #include <siglab/report/sections.hpp>
 #include <siglab/report/svg.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -36,6 +38,51 @@ double mean_at(const SeriesStats& s, double t) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// Mean and standard error of the finite values (NaN, NaN when there are none).
+std::pair<double, double> mean_se(const std::vector<double>& v) {
+  double sum = 0, sq = 0;
+  size_t n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) sum += x, sq += x * x, ++n;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n == 0) return {nan, nan};
+  const double m = sum / double(n);
+  return {m, n > 1 ? std::sqrt(std::max(0.0, (sq - double(n) * m * m) / double(n - 1)) / double(n)) : 0.0};
+}
+
+constexpr size_t kLastRounds = 5;  // the summary's "last rounds" mean
+
+// One run within the budget: its last evaluation, the mean of its last rounds, and where its
+// success first reached the task's threshold.
+struct BudgetRun {
+  double final_success = 0, last_mean = 0, env_steps = 0, seconds = 0;
+  std::optional<double> reach_steps, reach_seconds;
+};
+
+BudgetRun within_budget(const std::vector<EvalRound>& evals, const std::vector<Point>* timed, double threshold,
+                        std::optional<int64_t> budget) {
+  BudgetRun b;
+  std::vector<double> kept;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const EvalRound& e : evals) {
+    if (budget && e.env_steps > *budget) break;
+    kept.push_back(e.success_rate);
+    b.env_steps = double(e.env_steps);
+    b.seconds = timed ? seconds_at(*timed, e.timestep) : nan;
+    if (!b.reach_steps && e.success_rate >= threshold) {
+      b.reach_steps = double(e.env_steps);
+      b.reach_seconds = b.seconds;
+    }
+  }
+  if (kept.empty()) return {nan, nan, nan, nan, {}, {}};
+  b.final_success = kept.back();
+  const size_t from = kept.size() > kLastRounds ? kept.size() - kLastRounds : 0;
+  double sum = 0;
+  for (size_t i = from; i < kept.size(); ++i) sum += kept[i];
+  b.last_mean = sum / double(kept.size() - from);
+  return b;
+}
+
 }  // namespace
 
 void add_generators_section(const ReportData& d, const Options& o, Report& r) {
@@ -44,6 +91,15 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
             "per evaluation timestep: mean over the group's finished runs of env steps, timed seconds and success",
             {"env", "group", "timestep", "n", "env_steps", "seconds", "success_mean", "success_stderr"},
             {}};
+  Table summary{"generators_summary", "Generators head to head: each group at the end of its budget",
+                "Per group, means over its finished runs: the success of the last evaluation round (with its standard "
+                "error over runs) and the mean of the last " + std::to_string(kLastRounds) +
+                    " rounds, within --budget where given; the env steps and seconds at that round (CPU seconds where "
+                    "recorded, as in the figures); reached = runs whose eval success reached the task's threshold, "
+                    "and the mean env steps and seconds at which they first did (N/A when none did).",
+                {"env", "group", "n", "final success", "stderr", "last rounds", "env steps", "seconds", "reached",
+                 "env steps to threshold", "seconds to threshold"},
+                {}};
   sec.body += "<p>Tasks whose finished runs used more than one generator (or none beside one). Left: evaluation "
               "success against real env steps; right: against seconds from the <code>timings</code> table: the "
               "run process's CPU seconds where it recorded them (timing <code>cpu</code>), else the wall seconds "
@@ -84,6 +140,29 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
         }
       }
       const SeriesStats s = aggregate(success, o.smooth), k = aggregate(steps, 0.0), sec_s = aggregate(seconds, 0.0);
+      {
+        std::vector<double> final_success, last, env_steps, secs, reach_steps, reach_secs;
+        for (const auto* run : runs) {
+          const auto ev = d.evals.find(run->run_id);
+          if (ev == d.evals.end()) continue;
+          const auto ts = d.timed_seconds.find(run->run_id);
+          const BudgetRun b =
+              within_budget(ev->second, ts == d.timed_seconds.end() ? nullptr : &ts->second, run->threshold, o.budget);
+          final_success.push_back(b.final_success);
+          last.push_back(b.last_mean);
+          env_steps.push_back(b.env_steps);
+          secs.push_back(b.seconds);
+          if (b.reach_steps) reach_steps.push_back(*b.reach_steps), reach_secs.push_back(*b.reach_seconds);
+        }
+        const auto [fm, fse] = mean_se(final_success);
+        const auto opt = [](const std::vector<double>& v, int digits) {
+          const double m = mean_se(v).first;
+          return std::isfinite(m) ? Cell::num(m, digits) : Cell::missing();
+        };
+        summary.rows.push_back({Cell::str(env), Cell::str(name), Cell::num(double(runs.size())), Cell::num(fm, 2),
+                                Cell::num(fse, 2), opt(last, 2), opt(env_steps, 0), opt(secs, 1),
+                                Cell::num(double(reach_steps.size())), opt(reach_steps, 0), opt(reach_secs, 1)});
+      }
       size_t with_cpu = 0;
       for (const auto* run : runs) with_cpu += d.cpu_timed.count(run->run_id);
       const char* clock = with_cpu == runs.size() ? "CPU" : with_cpu == 0 ? "wall" : "CPU and wall";
@@ -110,6 +189,8 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
                 figure(r, by_seconds, kWidth, kHeight, "h2h-seconds-" + env) + "</div>\n";
   }
   if (plot == 0) sec.body += "<p class=\"empty\">No task has finished runs with more than one generator.</p>\n";
+  else sec.body += html_table(summary);
+  r.tables.push_back(std::move(summary));
   r.tables.push_back(std::move(csv));
   r.sections.push_back(std::move(sec));
 }

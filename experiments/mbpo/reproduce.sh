@@ -57,7 +57,7 @@ budget=(--budget 30000)  # the MBPO runs' length (head-to-head.rules.json)
 cp "$work"/figures/h2h-*.svg "$out/docs/images/h2h/" 2>/dev/null || true
 "$siglab" report --db "$db" "${budget[@]}" --format csv --out "$work/csv" > /dev/null
 cp "$work/csv/generators.csv" "$out/docs/h2h/generators.csv"
-"$siglab" report --db "$db" "${budget[@]}" --format md --tables generators cells --out "$out/docs/h2h/tables.md"
+"$siglab" report --db "$db" "${budget[@]}" --format md --tables generators_summary generators cells --out "$out/docs/h2h/tables.md"
 total=$("$siglab" sweep expand "$sweep" | wc -l)
 finished=$("$siglab" query --db "$db" --csv \
   "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'h2h' AND r.status = 'finished'" | tail -1)

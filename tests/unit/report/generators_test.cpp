@@ -7,6 +7,10 @@
 
 #include <siglab/report/report.hpp>
 
+#include <map>
+#include <string>
+#include <vector>
+
 using namespace siglab;
 
 namespace {
@@ -82,6 +86,40 @@ TEST_CASE("generators section: success against env steps and cumulative timed se
       CHECK(x.rows.size() == 6);
       for (const auto& row : x.rows) CHECK(std::stod(row[4].csv_text()) <= 300);
     }
+  // The summary: each group at the end of its budget (the whole run here, then --budget 300).
+  auto summary_of = [](const report::Report& rep) {
+    std::map<std::string, std::vector<std::string>> rows;  // group -> cells as CSV text
+    for (const auto& x : rep.tables)
+      if (x.id == "generators_summary")
+        for (const auto& row : x.rows) {
+          std::vector<std::string> cells;
+          for (const auto& c : row) cells.push_back(c.csv_text());
+          rows[row[1].html_text()] = cells;
+        }
+    return rows;
+  };
+  // env, group, n, final success, stderr, last rounds, env steps, seconds, reached, steps to threshold, seconds to it
+  const auto whole = summary_of(r);
+  REQUIRE(whole.size() == 2);  // Lift's single group has no head-to-head
+  const auto& sw = whole.at("sac");
+  CHECK(std::stod(sw[3]) == Approx(1.0));
+  CHECK(std::stod(sw[5]) == Approx(0.4));  // mean of 0, 0, 0.5, 0.5, 1
+  CHECK(std::stod(sw[6]) == 500);
+  CHECK(std::stod(sw[7]) == Approx(5.0));
+  CHECK(sw[8] == "2");
+  CHECK(std::stod(sw[9]) == 500);
+  const auto& mw = whole.at("sac + mbpo (no switch)");
+  CHECK(std::stod(mw[5]) == Approx(0.9));
+  CHECK(std::stod(mw[9]) == 200);
+  CHECK(std::stod(mw[10]) == Approx(30.0));  // 20 s and 40 s by t = 200
+  const auto cut_rows = summary_of(cut);
+  const auto& sc = cut_rows.at("sac");
+  CHECK(std::stod(sc[3]) == Approx(0.5));
+  CHECK(std::stod(sc[4]) == Approx(0.0));
+  CHECK(std::stod(sc[5]) == Approx(0.5 / 3));
+  CHECK(sc[8] == "0");
+  CHECK(sc[9].empty());  // N/A: no run reached the threshold within the budget
+  CHECK(std::stod(cut_rows.at("sac + mbpo (no switch)")[5]) == Approx(2.5 / 3));
   // Two figures, one per axis, named after the task.
   int figures = 0;
   for (const auto& f : r.figures) figures += f.id == "h2h-steps-nav" || f.id == "h2h-seconds-nav";
