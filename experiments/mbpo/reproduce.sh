@@ -28,7 +28,11 @@ for exe in "$siglab" "$siglab_run"; do
   [[ -x "$exe" ]] || { echo "reproduce.sh: $exe: not built (bash scripts/build.sh) or not executable" >&2; exit 2; }
 done
 mkdir -p "$work/cells"
-(( run_sweep )) && "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
+if (( run_sweep )); then
+  rc=0  # as in experiments/paper/reduced/reproduce.sh: failed cells are reported, not retried
+  "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells" --skip-failed || rc=$?
+  (( rc == 0 || rc == 1 )) || exit "$rc"
+fi
 
 # The comparison runs: issue 16's cells on Navigation with no generator or SIG's adaptive switch at
 # its default reward model (levels) and with AVM (the full-SIG rows), and on Lift with no generator.

@@ -33,7 +33,11 @@ db="$work/reduced.db"
 
 if (( run_sweeps )); then
   for sweep in "${sweeps[@]}"; do
-    "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells"
+    # --skip-failed: a cell that failed in its own run (a divergence) fails the same way again.
+    # Exit 1 (some cell failed) still writes the write-up, which counts finished runs only.
+    rc=0
+    "$siglab_run" sweep run "$sweep" --jobs "$jobs" --db-dir "$work/cells" --skip-failed || rc=$?
+    (( rc == 0 || rc == 1 )) || exit "$rc"
   done
 fi
 # One database from every cell file there is (finished or not: the report counts finished runs
