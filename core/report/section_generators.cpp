@@ -6,6 +6,7 @@
 #include <siglab/report/curves.hpp>
 #include <siglab/report/groups.hpp>
 #include <siglab/report/sections.hpp>
+#include <siglab/report/stats.hpp>
 #include <siglab/report/svg.hpp>
 
 #include <algorithm>
@@ -36,18 +37,6 @@ double mean_at(const SeriesStats& s, double t) {
   for (size_t j = 0; j < s.t.size(); ++j)
     if (s.t[j] == t) return s.mean[j];
   return std::numeric_limits<double>::quiet_NaN();
-}
-
-// Mean and standard error of the finite values (NaN, NaN when there are none).
-std::pair<double, double> mean_se(const std::vector<double>& v) {
-  double sum = 0, sq = 0;
-  size_t n = 0;
-  for (double x : v)
-    if (std::isfinite(x)) sum += x, sq += x * x, ++n;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (n == 0) return {nan, nan};
-  const double m = sum / double(n);
-  return {m, n > 1 ? std::sqrt(std::max(0.0, (sq - double(n) * m * m) / double(n - 1)) / double(n)) : 0.0};
 }
 
 constexpr size_t kLastRounds = 5;  // the summary's "last rounds" mean
@@ -148,20 +137,19 @@ void add_generators_section(const ReportData& d, const Options& o, Report& r) {
           const auto ts = d.timed_seconds.find(run->run_id);
           const BudgetRun b =
               within_budget(ev->second, ts == d.timed_seconds.end() ? nullptr : &ts->second, run->threshold, o.budget);
+          if (!std::isfinite(b.final_success)) continue;  // no evaluation within the budget
           final_success.push_back(b.final_success);
           last.push_back(b.last_mean);
           env_steps.push_back(b.env_steps);
           secs.push_back(b.seconds);
           if (b.reach_steps) reach_steps.push_back(*b.reach_steps), reach_secs.push_back(*b.reach_seconds);
         }
-        const auto [fm, fse] = mean_se(final_success);
-        const auto opt = [](const std::vector<double>& v, int digits) {
-          const double m = mean_se(v).first;
-          return std::isfinite(m) ? Cell::num(m, digits) : Cell::missing();
-        };
-        summary.rows.push_back({Cell::str(env), Cell::str(name), Cell::num(double(runs.size())), Cell::num(fm, 2),
-                                Cell::num(fse, 2), opt(last, 2), opt(env_steps, 0), opt(secs, 1),
-                                Cell::num(double(reach_steps.size())), opt(reach_steps, 0), opt(reach_secs, 1)});
+        const auto opt = [](double x, int digits) { return std::isfinite(x) ? Cell::num(x, digits) : Cell::missing(); };
+        const auto mean_of = [&](const std::vector<double>& v, int digits) { return opt(mean(v), digits); };
+        summary.rows.push_back({Cell::str(env), Cell::str(name), Cell::num(double(runs.size())),
+                                mean_of(final_success, 2), opt(stderr_of_mean(final_success), 2), mean_of(last, 2),
+                                mean_of(env_steps, 0), mean_of(secs, 1),
+                                Cell::num(double(reach_steps.size())), mean_of(reach_steps, 0), mean_of(reach_secs, 1)});
       }
       size_t with_cpu = 0;
       for (const auto* run : runs) with_cpu += d.cpu_timed.count(run->run_id);
