@@ -2,6 +2,7 @@
 add_library(siglab_nn STATIC
   adam.cpp
   dense.cpp
+  gemm.cpp
   init.cpp
   mlp.cpp
   param_ops.cpp
@@ -38,3 +39,5 @@ if(SIGLAB_NATIVE)
 endif()
 install(TARGETS siglab_nn EXPORT siglabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/siglab/nn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/siglab)
+# adam.cpp's single loop vectorises only without errno semantics for std::sqrt (the value is the same).
+set_source_files_properties(adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

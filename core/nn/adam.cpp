@@ -1,7 +1,5 @@
 #include <siglab/nn/adam.hpp>
 
-#include <Eigen/Core>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -17,13 +15,22 @@ void Adam::step(std::span<float> params, std::span<const float> grads) {
   const double bc2 = 1.0 - std::pow(static_cast<double>(o.beta2), static_cast<double>(t_));
   const float step_size = static_cast<float>(o.lr / bc1);
   const float inv_bc2_sqrt = static_cast<float>(1.0 / std::sqrt(bc2));
-  const Eigen::Index n = static_cast<Eigen::Index>(m_.size());
-  Eigen::Map<Eigen::ArrayXf> p(params.data(), n), m(m_.data(), n), v(v_.data(), n);
-  Eigen::Map<const Eigen::ArrayXf> g(grads.data(), n);
-  // One fused pass per array (Eigen evaluates each assignment as one vectorised loop).
-  m = o.beta1 * m + (1.0f - o.beta1) * g;
-  v = o.beta2 * v + (1.0f - o.beta2) * g.square();
-  p -= step_size * m / (v.sqrt() * inv_bc2_sqrt + o.eps);
+  // One pass over the four arrays, where three Eigen assignments read g, m and v twice: the same
+  // arithmetic per element, in the same order. It vectorises because this file is compiled with
+  // -fno-math-errno (std::sqrt then needs no errno path; its result is the same).
+  const float b1 = o.beta1, b2 = o.beta2, c1 = 1.0f - o.beta1, c2 = 1.0f - o.beta2, eps = o.eps;
+  float* __restrict p = params.data();
+  float* __restrict m = m_.data();
+  float* __restrict v = v_.data();
+  const float* __restrict g = grads.data();
+  const std::size_t n = m_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float mi = b1 * m[i] + c1 * g[i];
+    const float vi = b2 * v[i] + c2 * (g[i] * g[i]);
+    m[i] = mi;
+    v[i] = vi;
+    p[i] -= step_size * mi / (std::sqrt(vi) * inv_bc2_sqrt + eps);
+  }
 }
 
 }  // namespace siglab::nn

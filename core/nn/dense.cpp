@@ -1,5 +1,7 @@
 #include <siglab/nn/dense.hpp>
 
+#include <siglab/nn/gemm.hpp>
+
 namespace siglab::nn {
 
 namespace {
@@ -18,7 +20,7 @@ std::size_t Dense::size() const {
 }
 
 void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
-  y.noalias() = weight(params) * x;
+  if (!gemm_nn(weight(params), x, y, false)) y.noalias() = weight(params) * x;
   add_bias_activate(y, bias(params), act);
 }
 
@@ -30,10 +32,10 @@ void Dense::affine(const float* params, ConstMatMap x, MatMap y) const {
 void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
                      MatMap* dx) const {
   if (mode == GradMode::overwrite) {
-    weight(grads).noalias() = g * x.transpose();
+    if (!gemm_nt(g, x, weight(grads), false)) weight(grads).noalias() = g * x.transpose();
     bias(grads) = g.rowwise().sum();
   } else if (mode == GradMode::accumulate) {
-    weight(grads).noalias() += g * x.transpose();
+    if (!gemm_nt(g, x, weight(grads), true)) weight(grads).noalias() += g * x.transpose();
     bias(grads) += g.rowwise().sum();
   }
   if (dx) dx->noalias() = weight(params).transpose() * g;

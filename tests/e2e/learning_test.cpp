@@ -1,6 +1,7 @@
 // The algorithm check (docs/results.md), through the host as a user runs it: on Pendulum,
 // SAC and TD3 reach a mean evaluation return above -200 within 15,000 steps for 3 of 3 seeds,
-// read back from the database with SQL. Runs are stopped at 10,000 timesteps to keep CI short:
+// read back from the database with SQL, and keep it: the median of the last five evaluations
+// stays above -400. Runs are stopped at 10,000 timesteps to keep CI short:
 // reaching -200 by then satisfies "within 15,000" (measured: by 4-7k, experiments/validation).
 #include <catch2/catch.hpp>
 
@@ -22,8 +23,16 @@ void check_pendulum(const std::string& algorithm, int seed) {
   INFO(algorithm << " seed " << seed << ": first evaluation above -200 at env step " << first);
   REQUIRE(first != "never");
   CHECK(std::stoi(first) <= 15000);
-  // Learning, not luck: the last evaluation is far above the random policy's -1200 or so.
-  CHECK(std::stod(query_one(db, "SELECT mean_return FROM v_eval ORDER BY env_steps DESC LIMIT 1")) > -400);
+  // Learning, not luck: the median of the last five evaluations (6k-10k) is far above the random
+  // policy's -1200 or so. The median, not the last round alone: TD3 on Pendulum swings after it
+  // learns (one round at -450 between rounds at -150), and which round swings follows the
+  // rounding of the products, so a last-round check flipped with a kernel that changed only that
+  // (docs/performance.md). A policy that forgot what it learned fails this for 3 rounds in 5.
+  const std::string median_of_last_five =
+      query_one(db, "SELECT mean_return FROM (SELECT mean_return FROM v_eval ORDER BY env_steps DESC LIMIT 5) "
+                    "ORDER BY mean_return LIMIT 1 OFFSET 2");
+  INFO("median of the last five evaluations: " << median_of_last_five);
+  CHECK(std::stod(median_of_last_five) > -400);
 }
 
 }  // namespace

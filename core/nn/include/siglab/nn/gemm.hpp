@@ -1,0 +1,21 @@
+// siglab nn: the products of the layers' forward pass (Y = W X) and weight gradient (dW = G X^T)
+// on a hand-written AVX-512 kernel, where Eigen's general one reaches 55-70% of the core's FMA
+// peak (docs/performance.md). Operands are used in place, column-major with their strides: a
+// layer's W is already laid out for it, so nothing is packed. The kernel holds a 32 x 12 tile of
+// C in 24 registers and runs the whole reduction over it: each step loads two vectors of A's
+// column and broadcasts 12 entries of B. It handles outputs whose row count is a multiple of 32
+// (every hidden width here); anything else, or a build without AVX-512 (SIGLAB_NATIVE=OFF), is
+// left to Eigen: the functions then return false and do nothing. The input gradient (dX = W^T G)
+// stays on Eigen: the kernel on a transposed copy of W measured no faster.
+#pragma once
+
+#include <siglab/nn/matrix.hpp>
+
+namespace siglab::nn {
+
+// c = a b (or c += a b): a (m x k), b (k x n), c (m x n).
+bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate);
+// c = a x^T (or c += a x^T): a (m x k), x (n x k), c (m x n).
+bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate);
+
+}  // namespace siglab::nn

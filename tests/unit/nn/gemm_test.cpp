@@ -1,0 +1,99 @@
+// The layers' AVX-512 product kernel (siglab/nn/gemm.hpp) against Eigen's products: every column
+// tail (tiles of 12, 4 and 1), reductions of 1 to 300, strided operands, overwrite and accumulate.
+// Where the kernel declines (rows not a multiple of 32, or a build without AVX-512) it must say so
+// and leave the destination alone, since the layers then fall back to Eigen on the same memory.
+#include <siglab/nn/gemm.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+using namespace siglab;
+
+namespace {
+
+constexpr bool kKernelBuilt =
+#if defined(__AVX512F__)
+    true;
+#else
+    false;
+#endif
+
+// A column-major matrix with `pad` spare rows per column, so the kernel must honour the stride.
+struct Strided {
+  int rows, cols, ld;
+  std::vector<float> data;
+  Strided(int r, int c, int pad, std::mt19937& rng) : rows(r), cols(c), ld(r + pad), data(std::size_t(ld) * c) {
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (float& x : data) x = u(rng);
+  }
+  nn::MatMap map() { return nn::map_of(data.data(), rows, cols, ld); }
+  nn::ConstMatMap cmap() const { return nn::map_of(static_cast<const float*>(data.data()), rows, cols, ld); }
+};
+
+// Largest |x - y| relative to the size a k-term float sum can round to.
+void check_close(const Eigen::MatrixXf& expected, nn::ConstMatMap got, int k) {
+  const float tolerance = 1e-6f * static_cast<float>(k + 1) * 4.0f;
+  for (int j = 0; j < expected.cols(); ++j)
+    for (int i = 0; i < expected.rows(); ++i) REQUIRE(got(i, j) == Approx(expected(i, j)).margin(tolerance));
+}
+
+}  // namespace
+
+TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
+  std::mt19937 rng(7);
+  for (int m : {32, 64, 96})
+    for (int k : {1, 2, 7, 64, 300})
+      for (int n : {1, 3, 4, 5, 11, 12, 13, 16, 17, 29, 256}) {
+        for (bool accumulate : {false, true}) {
+          INFO("m " << m << " k " << k << " n " << n << " accumulate " << accumulate);
+          Strided a(m, k, 5, rng), b(k, n, 3, rng), c(m, n, 9, rng);
+          Eigen::MatrixXf expected = accumulate ? Eigen::MatrixXf(c.cmap()) : Eigen::MatrixXf::Zero(m, n);
+          expected.noalias() += a.cmap() * b.cmap();
+          const std::vector<float> padding_before = c.data;
+          REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), accumulate) == kKernelBuilt);
+          if (!kKernelBuilt) continue;
+          check_close(expected, c.cmap(), k);
+          // The rows between a column's end and the next column's start are not written.
+          for (int j = 0; j < n; ++j)
+            for (int i = m; i < c.ld; ++i) REQUIRE(c.data[std::size_t(j) * c.ld + i] == padding_before[std::size_t(j) * c.ld + i]);
+        }
+      }
+}
+
+TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") {
+  std::mt19937 rng(11);
+  for (int m : {32, 64})
+    for (int k : {1, 3, 256})
+      for (int n : {1, 2, 4, 7, 12, 25, 64}) {
+        for (bool accumulate : {false, true}) {
+          INFO("m " << m << " k " << k << " n " << n << " accumulate " << accumulate);
+          Strided a(m, k, 2, rng), x(n, k, 6, rng), c(m, n, 4, rng);
+          Eigen::MatrixXf expected = accumulate ? Eigen::MatrixXf(c.cmap()) : Eigen::MatrixXf::Zero(m, n);
+          expected.noalias() += a.cmap() * x.cmap().transpose();
+          REQUIRE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), accumulate) == kKernelBuilt);
+          if (kKernelBuilt) check_close(expected, c.cmap(), k);
+        }
+      }
+}
+
+TEST_CASE("the kernel declines shapes it does not take and leaves C alone", "[nn][gemm]") {
+  std::mt19937 rng(3);
+  SECTION("rows not a multiple of 32") {
+    for (int m : {1, 2, 14, 31, 33, 48}) {
+      Strided a(m, 8, 0, rng), b(8, 12, 0, rng), c(m, 12, 0, rng), x(12, 8, 0, rng);
+      const std::vector<float> before = c.data;
+      CHECK_FALSE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false));
+      CHECK_FALSE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), true));
+      CHECK(c.data == before);
+    }
+  }
+  SECTION("operands whose sizes do not chain") {
+    Strided a(32, 8, 0, rng), b(9, 12, 0, rng), c(32, 12, 0, rng), x(12, 9, 0, rng);
+    const std::vector<float> before = c.data;
+    CHECK_FALSE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false));
+    CHECK_FALSE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), false));
+    CHECK(c.data == before);
+  }
+}
