@@ -20,11 +20,19 @@ std::size_t Dense::size() const {
 }
 
 void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
-  if (!gemm_nn(weight(params), x, y, false)) y.noalias() = weight(params) * x;
+  // Bias and ReLU in the kernel's epilogue where it takes the shape; tanh and SiLU after it.
+  const bool fused = act == Activation::identity || act == Activation::relu;
+  const Epilogue epilogue{fused ? bias(params).data() : nullptr, act == Activation::relu};
+  if (gemm_nn(weight(params), x, y, false, epilogue)) {
+    if (!fused) add_bias_activate(y, bias(params), act);
+    return;
+  }
+  y.noalias() = weight(params) * x;
   add_bias_activate(y, bias(params), act);
 }
 
 void Dense::affine(const float* params, ConstMatMap x, MatMap y) const {
+  if (gemm_nn(weight(params), x, y, false, Epilogue{bias(params).data(), false})) return;
   y.noalias() = weight(params) * x;
   y.colwise() += bias(params);
 }

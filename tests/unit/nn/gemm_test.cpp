@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -76,6 +78,45 @@ TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") 
           if (kKernelBuilt) check_close(expected, c.cmap(), k);
         }
       }
+}
+
+TEST_CASE("gemm_nn's epilogue adds the bias and applies ReLU exactly as a separate pass would", "[nn][gemm]") {
+  std::mt19937 rng(5);
+  for (int m : {32, 64})
+    for (int n : {1, 7, 12, 256})
+      for (bool relu : {false, true}) {
+        INFO("m " << m << " n " << n << " relu " << relu);
+        Strided a(m, 19, 3, rng), b(19, n, 1, rng), c(m, n, 2, rng), plain(m, n, 2, rng);
+        std::vector<float> bias(static_cast<std::size_t>(m));
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        for (float& x : bias) x = u(rng);
+        const Eigen::Map<const Eigen::VectorXf> b_vec(bias.data(), m);
+        REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false, nn::Epilogue{bias.data(), relu}) == kKernelBuilt);
+        if (!kKernelBuilt) continue;
+        // The same kernel without an epilogue, then the pass the layers ran before it was fused.
+        REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), plain.map(), false));
+        Eigen::MatrixXf expected = Eigen::MatrixXf(plain.cmap()).colwise() + b_vec;
+        if (relu) expected = expected.cwiseMax(0.0f);
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < m; ++i) REQUIRE(c.cmap()(i, j) == expected(i, j));  // bit for bit
+        if (relu) CHECK((Eigen::MatrixXf(c.cmap()).array() >= 0.0f).all());
+      }
+}
+
+TEST_CASE("gemm_nn's ReLU passes a NaN on instead of clamping it to 0", "[nn][gemm]") {
+  if (!kKernelBuilt) return;
+  std::mt19937 rng(9);
+  Strided a(32, 4, 0, rng), b(4, 12, 0, rng), c(32, 12, 0, rng);
+  b.data[5] = std::numeric_limits<float>::infinity();  // column 1: inf times weights of both signs
+  std::vector<float> bias(32, 0.0f);
+  REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false, nn::Epilogue{bias.data(), true}));
+  // Row i of column 1 is +inf, -inf -> 0, or NaN; the finite-loss checks need the non-finite ones kept.
+  int non_finite = 0;
+  for (int i = 0; i < 32; ++i) non_finite += !std::isfinite(c.cmap()(i, 1));
+  CHECK(non_finite > 0);
+  b.data[5] = std::numeric_limits<float>::quiet_NaN();
+  REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false, nn::Epilogue{bias.data(), true}));
+  for (int i = 0; i < 32; ++i) CHECK(std::isnan(c.cmap()(i, 1)));
 }
 
 TEST_CASE("the kernel declines shapes it does not take and leaves C alone", "[nn][gemm]") {

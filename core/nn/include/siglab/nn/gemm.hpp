@@ -13,8 +13,15 @@
 
 namespace siglab::nn {
 
-// c = a b (or c += a b): a (m x k), b (k x n), c (m x n).
-bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate);
+// What the forward product does to its tile before storing it: add a bias (m floats, one per
+// row; none when null), then ReLU. A layer's bias pass then costs no second sweep over C.
+struct Epilogue {
+  const float* bias = nullptr;
+  bool relu = false;
+};
+
+// c = a b (or c += a b), then the epilogue: a (m x k), b (k x n), c (m x n).
+bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epilogue& epilogue = {});
 // c = a x^T (or c += a x^T): a (m x k), x (n x k), c (m x n).
 bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate);
 
