@@ -21,14 +21,11 @@ std::size_t Dense::size() const {
 
 void Dense::forward(const float* params, ConstMatMap x, MatMap y) const {
   // Bias and ReLU in the kernel's epilogue where it takes the shape; tanh and SiLU after it.
-  const bool fused = act == Activation::identity || act == Activation::relu;
-  const Epilogue epilogue{fused ? bias(params).data() : nullptr, act == Activation::relu};
-  if (gemm_nn(weight(params), x, y, false, epilogue)) {
-    if (!fused) add_bias_activate(y, bias(params), act);
-    return;
-  }
-  y.noalias() = weight(params) * x;
-  add_bias_activate(y, bias(params), act);
+  const bool fusable = act == Activation::identity || act == Activation::relu;
+  const Epilogue epilogue{fusable ? bias(params).data() : nullptr, act == Activation::relu};
+  const bool by_kernel = gemm_nn(weight(params), x, y, false, epilogue);
+  if (!by_kernel) y.noalias() = weight(params) * x;
+  if (!(by_kernel && fusable)) add_bias_activate(y, bias(params), act);
 }
 
 void Dense::affine(const float* params, ConstMatMap x, MatMap y) const {
