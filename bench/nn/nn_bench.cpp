@@ -15,7 +15,7 @@
 
 #include <sys/resource.h>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
 #include <immintrin.h>
 #endif
 
@@ -119,30 +119,41 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-// The core's FP32 FMA peak, measured: 12 independent 512-bit FMA chains (enough to cover the
-// latency), so the loop is throughput-bound. Zen 4 executes a 512-bit FMA as two 256-bit halves
-// on its two FMA pipes: 32 FLOP/cycle, not the 64 of a core with two 512-bit FMA units.
-double fma_peak_gflops() {
-#if defined(__AVX512F__)
-  const __m512 b = _mm512_set1_ps(0.999999f), c = _mm512_set1_ps(1e-7f);
-  __m512 a0 = _mm512_set1_ps(1.0f), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0,
-         a8 = a0, a9 = a0, a10 = a0, a11 = a0;
+// The core's FP32 FMA peak, measured: 12 independent FMA chains of the widest vector the build
+// targets (enough to cover the latency), so the loop is throughput-bound. Zen 4 executes a 512-bit
+// FMA as two 256-bit halves on its two FMA pipes: 32 FLOP/cycle, not the 64 of a core with two
+// 512-bit FMA units. An AVX2 core (Zen 3, Haswell to Alder Lake) peaks at 32 with two 256-bit pipes.
+template <int kLanes, class V, class Set1, class Fma>
+double fma_chains(Set1 set1, Fma fma) {
+  // Twelve named chains, not an array: GCC keeps an array of vectors in memory across the asm
+  // barrier, and the loop then measures loads and stores.
+  const V b = set1(0.999999f), c = set1(1e-7f);
+  V a0 = set1(1.0f), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0, a8 = a0, a9 = a0, a10 = a0,
+    a11 = a0;
   const long n = quick ? 5000000 : 40000000;
   const double t0 = now_s();
   for (long i = 0; i < n; ++i) {
-    a0 = _mm512_fmadd_ps(a0, b, c); a1 = _mm512_fmadd_ps(a1, b, c); a2 = _mm512_fmadd_ps(a2, b, c);
-    a3 = _mm512_fmadd_ps(a3, b, c); a4 = _mm512_fmadd_ps(a4, b, c); a5 = _mm512_fmadd_ps(a5, b, c);
-    a6 = _mm512_fmadd_ps(a6, b, c); a7 = _mm512_fmadd_ps(a7, b, c); a8 = _mm512_fmadd_ps(a8, b, c);
-    a9 = _mm512_fmadd_ps(a9, b, c); a10 = _mm512_fmadd_ps(a10, b, c); a11 = _mm512_fmadd_ps(a11, b, c);
+    a0 = fma(a0, b, c); a1 = fma(a1, b, c); a2 = fma(a2, b, c); a3 = fma(a3, b, c);
+    a4 = fma(a4, b, c); a5 = fma(a5, b, c); a6 = fma(a6, b, c); a7 = fma(a7, b, c);
+    a8 = fma(a8, b, c); a9 = fma(a9, b, c); a10 = fma(a10, b, c); a11 = fma(a11, b, c);
     asm volatile("" : "+v"(a0), "+v"(a1), "+v"(a2), "+v"(a3), "+v"(a4), "+v"(a5), "+v"(a6), "+v"(a7),
                  "+v"(a8), "+v"(a9), "+v"(a10), "+v"(a11));
   }
   const double t = now_s() - t0;
-  volatile float sink = _mm512_reduce_add_ps(_mm512_add_ps(a0, a11));
+  volatile float sink = a0[0] + a11[0];
   (void)sink;
-  return static_cast<double>(n) * 12 * 32 / t / 1e9;
+  return static_cast<double>(n) * 12 * 2 * kLanes / t / 1e9;
+}
+
+double fma_peak_gflops() {
+#if defined(__AVX512F__)
+  return fma_chains<16, __m512>([](float x) { return _mm512_set1_ps(x); },
+                                [](__m512 a, __m512 b, __m512 c) { return _mm512_fmadd_ps(a, b, c); });
+#elif defined(__AVX2__) && defined(__FMA__)
+  return fma_chains<8, __m256>([](float x) { return _mm256_set1_ps(x); },
+                               [](__m256 a, __m256 b, __m256 c) { return _mm256_fmadd_ps(a, b, c); });
 #else
-  return 0.0;
+  return 0.0;  // a portable build: no FMA to measure
 #endif
 }
 

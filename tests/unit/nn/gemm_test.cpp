@@ -1,7 +1,8 @@
-// The layers' AVX-512 product kernel (siglab/nn/gemm.hpp) against Eigen's products: every column
-// tail (tiles of 12, 4 and 1), reductions of 1 to 300, strided operands, overwrite and accumulate.
-// Where the kernel declines (rows not a multiple of 32, or a build without AVX-512) it must say so
-// and leave the destination alone, since the layers then fall back to Eigen on the same memory.
+// The layers' product kernel (siglab/nn/gemm.hpp; AVX-512 or AVX2, whichever the build targets)
+// against Eigen's products: every column tail (tiles of 12 or 6, then 4 and 1), reductions of 1 to
+// 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
+// of its tile's, or a build with neither ISA) it must say so and leave the destination alone,
+// since the layers then fall back to Eigen on the same memory.
 #include <siglab/nn/gemm.hpp>
 
 #include <catch2/catch.hpp>
@@ -15,12 +16,10 @@ using namespace siglab;
 
 namespace {
 
-constexpr bool kKernelBuilt =
-#if defined(__AVX512F__)
-    true;
-#else
-    false;
-#endif
+// What this build's kernel takes: rows a multiple of 32 (AVX-512) or 16 (AVX2), or nothing.
+const int kRowMultiple = nn::gemm_row_multiple();
+const bool kKernelBuilt = kRowMultiple > 0;
+bool kernel_takes(int rows) { return kKernelBuilt && rows % kRowMultiple == 0; }
 
 // A column-major matrix with `pad` spare rows per column, so the kernel must honour the stride.
 struct Strided {
@@ -43,9 +42,19 @@ void check_close(const Eigen::MatrixXf& expected, nn::ConstMatMap got, int k) {
 
 }  // namespace
 
+TEST_CASE("the kernel is built where the target has AVX-512, or AVX2 with FMA", "[nn][gemm]") {
+#if defined(__AVX512F__)
+  CHECK(kRowMultiple == 32);
+#elif defined(__AVX2__) && defined(__FMA__)
+  CHECK(kRowMultiple == 16);
+#else
+  CHECK(kRowMultiple == 0);
+#endif
+}
+
 TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
   std::mt19937 rng(7);
-  for (int m : {32, 64, 96})
+  for (int m : {16, 32, 48, 64, 96})
     for (int k : {1, 2, 7, 64, 300})
       for (int n : {1, 3, 4, 5, 11, 12, 13, 16, 17, 29, 256}) {
         for (bool accumulate : {false, true}) {
@@ -54,8 +63,8 @@ TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
           Eigen::MatrixXf expected = accumulate ? Eigen::MatrixXf(c.cmap()) : Eigen::MatrixXf::Zero(m, n);
           expected.noalias() += a.cmap() * b.cmap();
           const std::vector<float> padding_before = c.data;
-          REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), accumulate) == kKernelBuilt);
-          if (!kKernelBuilt) continue;
+          REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), accumulate) == kernel_takes(m));
+          if (!kernel_takes(m)) continue;
           check_close(expected, c.cmap(), k);
           // The rows between a column's end and the next column's start are not written.
           for (int j = 0; j < n; ++j)
@@ -66,7 +75,7 @@ TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
 
 TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") {
   std::mt19937 rng(11);
-  for (int m : {32, 64})
+  for (int m : {16, 32, 64})
     for (int k : {1, 3, 256})
       for (int n : {1, 2, 4, 7, 12, 25, 64}) {
         for (bool accumulate : {false, true}) {
@@ -74,15 +83,15 @@ TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") 
           Strided a(m, k, 2, rng), x(n, k, 6, rng), c(m, n, 4, rng);
           Eigen::MatrixXf expected = accumulate ? Eigen::MatrixXf(c.cmap()) : Eigen::MatrixXf::Zero(m, n);
           expected.noalias() += a.cmap() * x.cmap().transpose();
-          REQUIRE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), accumulate) == kKernelBuilt);
-          if (kKernelBuilt) check_close(expected, c.cmap(), k);
+          REQUIRE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), accumulate) == kernel_takes(m));
+          if (kernel_takes(m)) check_close(expected, c.cmap(), k);
         }
       }
 }
 
 TEST_CASE("gemm_nn's epilogue adds the bias and applies ReLU exactly as a separate pass would", "[nn][gemm]") {
   std::mt19937 rng(5);
-  for (int m : {32, 64})
+  for (int m : {16, 32, 64})
     for (int n : {1, 7, 12, 256})
       for (bool relu : {false, true}) {
         INFO("m " << m << " n " << n << " relu " << relu);
@@ -91,8 +100,8 @@ TEST_CASE("gemm_nn's epilogue adds the bias and applies ReLU exactly as a separa
         std::uniform_real_distribution<float> u(-1.0f, 1.0f);
         for (float& x : bias) x = u(rng);
         const Eigen::Map<const Eigen::VectorXf> b_vec(bias.data(), m);
-        REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false, nn::Epilogue{bias.data(), relu}) == kKernelBuilt);
-        if (!kKernelBuilt) continue;
+        REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false, nn::Epilogue{bias.data(), relu}) == kernel_takes(m));
+        if (!kernel_takes(m)) continue;
         // The same kernel without an epilogue, then the pass the layers ran before it was fused.
         REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), plain.map(), false));
         Eigen::MatrixXf expected = Eigen::MatrixXf(plain.cmap()).colwise() + b_vec;
@@ -121,8 +130,9 @@ TEST_CASE("gemm_nn's ReLU passes a NaN on instead of clamping it to 0", "[nn][ge
 
 TEST_CASE("the kernel declines shapes it does not take and leaves C alone", "[nn][gemm]") {
   std::mt19937 rng(3);
-  SECTION("rows not a multiple of 32") {
-    for (int m : {1, 2, 14, 31, 33, 48}) {
+  SECTION("rows not a multiple of the tile's") {
+    for (int m : {1, 2, 8, 14, 24, 31, 33, 40, 48, 80}) {
+      if (kernel_takes(m)) continue;  // 48 and 80 are AVX2's (multiples of 16), not AVX-512's
       Strided a(m, 8, 0, rng), b(8, 12, 0, rng), c(m, 12, 0, rng), x(12, 8, 0, rng);
       const std::vector<float> before = c.data;
       CHECK_FALSE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false));

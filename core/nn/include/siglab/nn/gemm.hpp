@@ -1,10 +1,11 @@
 // siglab nn: the products of the layers' forward pass (Y = W X) and weight gradient (dW = G X^T)
-// on a hand-written AVX-512 kernel, where Eigen's general one reaches 55-70% of the core's FMA
-// peak (docs/performance.md). Operands are used in place, column-major with their strides: a
-// layer's W is already laid out for it, so nothing is packed. The kernel holds a 32 x 12 tile of
-// C in 24 registers and runs the whole reduction over it: each step loads two vectors of A's
-// column and broadcasts 12 entries of B. It handles outputs whose row count is a multiple of 32
-// (every hidden width here); anything else, or a build without AVX-512 (SIGLAB_NATIVE=OFF), is
+// on a hand-written kernel, where Eigen's general one reaches 55-70% of the core's FMA peak
+// (docs/performance.md). Operands are used in place, column-major with their strides: a layer's W
+// is already laid out for it, so nothing is packed. The kernel holds a tile of C in registers and
+// runs the whole reduction over it: each step loads two vectors of A's column and broadcasts a
+// row of B. With AVX-512 the tile is 32 x 12 (24 of 32 registers), with AVX2 and FMA 16 x 6 (12 of
+// 16). It handles outputs whose row count is a multiple of the tile's rows (gemm_row_multiple();
+// every hidden width here); anything else, or a build with neither ISA (SIGLAB_NATIVE=OFF), is
 // left to Eigen: the functions then return false and do nothing. The input gradient (dX = W^T G)
 // stays on Eigen: the kernel on a transposed copy of W measured no faster.
 #pragma once
@@ -19,6 +20,10 @@ struct Epilogue {
   const float* bias = nullptr;
   bool relu = false;
 };
+
+// The row count the kernel takes a multiple of in this build: 32 (AVX-512), 16 (AVX2 and FMA),
+// or 0 where it is not built and every product goes to Eigen.
+int gemm_row_multiple();
 
 // c = a b (or c += a b), then the epilogue: a (m x k), b (k x n), c (m x n).
 bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epilogue& epilogue = {});
