@@ -11,7 +11,9 @@
 #   SIGLAB_NATIVE=OFF SIGLAB_BUILD_DIR=build-portable bash scripts/build.sh
 #   experiments/paper/reduced/reproducibility.sh /tmp/repro build/bin/siglab build-portable/bin/siglab
 # A build with -march=native run where the CPU lacks AVX-512 or FMA would not start at all; the
-# masked run of such a build shows only what glibc's dispatch adds.
+# masked run of such a build shows only what glibc's dispatch adds. Each plain run's rows get a
+# fingerprint (sha256) to compare across machines: another CPU model with the same build and
+# revision prints the same one exactly where it reproduces the rows bit for bit.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 (( $# >= 2 )) || { sed -n 2,14p "${BASH_SOURCE[0]}" >&2; exit 2; }
@@ -50,6 +52,9 @@ for cell in "${cells[@]}"; do
     done
     build=$(sqlite3 "$work/$name-$n-plain.db" "SELECT 'native ' || json_extract(payload, '$.native') || ', arch ' || json_extract(payload, '$.march_native') || ', revision ' || json_extract(payload, '$.git_revision') FROM events WHERE kind = 'platform'")
     echo "$name, executable $n ($siglab: $build), $(wc -l < "$work/$name-$n-plain.db.rows") rows:"
+    # A fingerprint of the plain run's rows: the same cell, build and revision on another CPU model
+    # reproduces it bit for bit only where this hash matches (docs/results.md records them).
+    echo "  rows sha256 $(sha256sum < "$work/$name-$n-plain.db.rows" | cut -c1-16)"
     (( n > 1 )) && echo "  plain vs executable 1 plain: $(compare "$work/$name-1-plain.db.rows" "$work/$name-$n-plain.db.rows")"
     echo "  the same executable, glibc dispatch without AVX2/FMA/AVX-512 vs plain: $(compare "$work/$name-$n-plain.db.rows" "$work/$name-$n-masked.db.rows")"
   done
