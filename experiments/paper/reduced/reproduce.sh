@@ -1,5 +1,5 @@
 #!/bin/bash
-# Issue 16's write-up, regenerated from nothing: runs both reduced sweeps (a rerun skips finished
+# Issue 16's write-up, regenerated from nothing: runs the reduced sweeps (a rerun skips finished
 # cells and resumes the others from their checkpoints), merges every cell into one database, and
 # writes from it the report (HTML), its figures (SVG), the per-cell table (Markdown) and the
 # per-run CSV. Prints the CPU time it took.
@@ -24,7 +24,10 @@ siglab=${SIGLAB:-$root/build/bin/siglab}
 siglab_run=${SIGLAB_RUN:-$siglab}
 jobs=${SIGLAB_JOBS:-2}
 out=${SIGLAB_WRITEUP:-$root}
-sweeps=("$root/experiments/paper/reduced/table2.sweep.json" "$root/experiments/paper/reduced/ablations.sweep.json")
+# table2 and ablations are experiment `reduced`; avm-schedule is its own experiment (its runs would
+# otherwise pool with table 2's SM + SIG in the views), with its own cell table.
+sweeps=("$root/experiments/paper/reduced/table2.sweep.json" "$root/experiments/paper/reduced/ablations.sweep.json"
+        "$root/experiments/paper/reduced/avm-schedule.sweep.json")
 for exe in "$siglab" "$siglab_run"; do
   [[ -x "$exe" ]] || { echo "reproduce.sh: $exe: not built (bash scripts/build.sh) or not executable" >&2; exit 2; }
 done
@@ -49,15 +52,24 @@ cells=("$work"/cells/cells/*.db)
 "$siglab" merge "$db" "${cells[@]}"
 
 mkdir -p "$out/docs/reduced" "$out/docs/images/reduced" "$out/experiments/paper/reduced"
-rm -f "$out/docs/reduced/report.html" "$out/docs/reduced/cells.md" "$out/docs/images/reduced/"*.svg
+rm -f "$out/docs/reduced/report.html" "$out/docs/reduced/cells.md" "$out/docs/reduced/avm-schedule.md" \
+  "$out/docs/images/reduced/"*.svg
 paper=(--experiment reduced --paper "$root/experiments/paper/table2.paper.json")
 "$siglab" report --db "$db" "${paper[@]}" --out "$out/docs/reduced/report.html" --figures "$out/docs/images/reduced"
 "$siglab" report --db "$db" "${paper[@]}" --format md --tables cells --out "$out/docs/reduced/cells.md"
 "$siglab" report --db "$db" "${paper[@]}" --format csv --out "$work/csv" > /dev/null
 cp "$work/csv/run_results.csv" "$out/experiments/paper/reduced/runs.csv"
+avm_runs=$("$siglab" query --db "$db" --csv \
+  "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'reduced-avm-schedule'" | tail -1)
+if (( avm_runs > 0 )); then  # report refuses an experiment without runs (--no-run before its cells)
+  avm=(--experiment reduced-avm-schedule)
+  "$siglab" report --db "$db" "${avm[@]}" --format md --tables cells --out "$out/docs/reduced/avm-schedule.md"
+  "$siglab" report --db "$db" "${avm[@]}" --format csv --out "$work/csv-avm" > /dev/null
+  tail -n +2 "$work/csv-avm/run_results.csv" >> "$out/experiments/paper/reduced/runs.csv"
+fi
 total=$(for s in "${sweeps[@]}"; do "$siglab" sweep expand "$s"; done | wc -l)
 finished=$("$siglab" query --db "$db" --csv \
-  "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'reduced' AND r.status = 'finished'" | tail -1)
+  "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name IN ('reduced', 'reduced-avm-schedule') AND r.status = 'finished'" | tail -1)
 echo "reproduce.sh: $finished of $total cells finished -> $out/docs/reduced/, $out/experiments/paper/reduced/runs.csv"
 # User and system CPU of every child process this script waited for (experiments/tools/cpu_time.sh).
 print_cpu_time reproduce.sh "$work"

@@ -68,11 +68,15 @@ void Sig::train(const sdk::Sampler& real, int64_t timestep) {
   if (b.n == 0) return;  // every row held out (a tiny buffer): nothing to train on this timestep
   last_ = ssg_.update(b);
   ++updates_;
-  if (sii_.observe(last_.l_ssg())) {
-    const nlohmann::json payload = {{"l0", last_.l_ssg()},       {"l_s", last_.l_s},
+  // What the schedules read: L_ssg, or it without L_A (schedule_loss). l0 is its first value.
+  const double scheduled =
+      config_.schedule_loss == ScheduleLoss::l_ssg ? last_.l_ssg() : last_.l_ssg() - last_.l_a;
+  if (sii_.observe(scheduled)) {
+    const nlohmann::json payload = {{"l0", scheduled},           {"l_s", last_.l_s},
                                     {"l_a", last_.l_a},          {"l_r", last_.l_r},
                                     {"batch", b.n},              {"rim", config_.rim == RimKind::levels ? "levels" : "l1"},
-                                    {"levels", levels_}};
+                                    {"levels", levels_},
+                                    {"schedule_loss", config_.schedule_loss == ScheduleLoss::l_ssg ? "l_ssg" : "without_l_a"}};
     host_.event("l0", payload.dump());
   }
   host_.report("sig/l_s", last_.l_s);

@@ -29,6 +29,7 @@ const char* const kSigConfigSchema = R"json({
     "tau": {"type": "number", "default": 0.2, "minimum": 0, "description": "switch threshold on sigma_t (table 1)"},
     "k_consecutive": {"type": "integer", "default": 1000, "minimum": 1, "maximum": 100000000, "description": "K: timesteps mu < eps and sigma < tau must hold in a row (eq. 14)"},
     "loss_window": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000000, "description": "0: mu_t, sigma_t over all timesteps (eq. 13); N: over the last N"},
+    "schedule_loss": {"type": "string", "enum": ["l_ssg", "without_l_a"], "default": "l_ssg", "description": "the loss SII's schedules and switch read: L_ssg = L_S + L_A + L_R (the paper), or L_S + L_R, AVM still training with SIM (the same as l_ssg without AVM)"},
     "horizon": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "description": "h_env of eq. 11; 0 takes the task's horizon"},
     "imagine_batch": {"type": "integer", "default": 1, "minimum": 1, "maximum": 100000, "description": "B: B trajectories every B timesteps (1: one per timestep, the paper)"}
   }
@@ -62,6 +63,8 @@ SigConfig SigConfig::from_json(const nlohmann::json& j) {
   r.read("k_consecutive", c.k_consecutive);
   r.read("loss_window", c.loss_window);
   r.read("horizon", c.horizon);
+  c.schedule_loss = r.choice<ScheduleLoss>("schedule_loss",
+                             {{"l_ssg", ScheduleLoss::l_ssg}, {"without_l_a", ScheduleLoss::without_l_a}});
   r.read("imagine_batch", c.imagine_batch);
   r.require(c.sim_lr >= 0 && c.avm_lr >= 0 && c.rim_lr >= 0, "learning rates must be >= 0");
   r.require(c.batch_size >= 1, "batch_size must be >= 1");

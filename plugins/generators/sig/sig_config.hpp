@@ -24,6 +24,13 @@ enum class BoundsPolicy {
   off    // no check
 };
 
+// The loss SII's schedules (H_sig, R_sig, mu_t, sigma_t, the switch) read.
+enum class ScheduleLoss {
+  l_ssg,       // the paper: L_ssg = L_S + L_A + L_R (l0 is its first value)
+  without_l_a  // L_S + L_R while AVM still trains with SIM: AVM's pull on SIM without its loss's
+               // pull on the schedules (docs/results.md, section 6: with AVM, L_A lengthens H_sig)
+};
+
 struct SigConfig {
   // SSG: SIM f(s,a), AVM g(s,s'), RIM h(s'). "3 fully connected layers with 256 hidden units"
   // (paper, appendix A) read as three Linear layers, in -> 256 -> 256 -> out, like the SAC nets.
@@ -53,6 +60,7 @@ struct SigConfig {
   int64_t k_consecutive{};  // K
   int64_t loss_window{};  // 0: mu/sigma over all timesteps (eq. 13); else the last N
   int64_t horizon{};      // h_env; 0: the task's horizon
+  ScheduleLoss schedule_loss{};
 
   // Imagination: B trajectories every B timesteps (the same count on average as one per step).
   uint32_t imagine_batch{};

@@ -58,7 +58,9 @@ TEST_CASE("the schema's defaults are the paper's values and from_json refuses ba
   const auto schema = nlohmann::json::parse(sig::kSigConfigSchema);
   CHECK(schema["properties"]["eps0"]["default"] == 0.01);
   CHECK(schema["properties"]["k_consecutive"]["default"] == 1000);
-  CHECK(schema["properties"].size() == 23);
+  CHECK(schema["properties"].size() == 24);
+  CHECK(c.schedule_loss == sig::ScheduleLoss::l_ssg);
+  CHECK_THROWS_WITH(sig::SigConfig::from_json({{"schedule_loss", "l_s"}}), Catch::Contains("schedule_loss"));
   CHECK(c.train_every == 1);
   CHECK(sig::SigConfig::from_json({{"train_every", 4}}).train_every == 4);
   CHECK_THROWS_WITH(sig::SigConfig::from_json({{"train_every", 0}}), Catch::Contains("train_every"));
@@ -131,6 +133,36 @@ TEST_CASE("train_every k: one SSG update every k timesteps, the first call alway
   CHECK(host.scalars["sig/l_ssg"].size() == 6);
   CHECK(host.events.size() == 1);
   CHECK(gen.sii().l0().has_value());
+}
+
+TEST_CASE("schedule_loss without_l_a: SII reads L_S + L_R while AVM still trains", "[sig][generator]") {
+  test::FakeReplay data = linear_data();
+  const siglab_sampler sampler = data.c_api();
+  auto run = [&](sig::ScheduleLoss which) {
+    test::RecordingHost host;
+    sig::SigConfig c = small_config();
+    c.schedule_loss = which;
+    sig::Sig gen(c, task_spec(), 5, &host.host);
+    for (int t = 1; t <= 30; ++t) gen.train(sdk::Sampler(&sampler), t);
+    const auto& sc = host.scalars;
+    REQUIRE(sc.at("sig/l_a").size() == 30);
+    const double first_without = sc.at("sig/l_s").front() + sc.at("sig/l_r").front();
+    const double last_without = sc.at("sig/l_s").back() + sc.at("sig/l_r").back();
+    const auto l0 = nlohmann::json::parse(host.events.at(0).second);
+    CHECK(l0["schedule_loss"] == (which == sig::ScheduleLoss::l_ssg ? "l_ssg" : "without_l_a"));
+    if (which == sig::ScheduleLoss::l_ssg) {
+      CHECK(*gen.sii().l0() == Approx(sc.at("sig/l_ssg").front()));
+      CHECK(gen.sii().last_loss() == Approx(sc.at("sig/l_ssg").back()));
+    } else {
+      CHECK(*gen.sii().l0() == Approx(first_without));
+      CHECK(gen.sii().last_loss() == Approx(last_without));
+      CHECK(l0["l0"].get<double>() == Approx(first_without));
+    }
+    CHECK(sc.at("sig/l_a").back() > 0.0);  // AVM trains either way
+    return sc.at("sig/l_ssg");
+  };
+  // The option changes only what the schedules read: SSG's training, and so every loss, is the same.
+  CHECK(run(sig::ScheduleLoss::l_ssg) == run(sig::ScheduleLoss::without_l_a));
 }
 
 TEST_CASE("save_state/load_state restore the generator, a foreign state is refused", "[sig][generator]") {

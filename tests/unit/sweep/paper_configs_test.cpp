@@ -93,7 +93,7 @@ void check_sig_cell(const nlohmann::json& config, const std::string& where) {
 TEST_CASE("every cell of the reduced-scale sweeps runs 64/64 networks, whichever algorithm it names",
           "[sweep][paper]") {
   int cells = 0;
-  for (const char* file : {"reduced/table2.sweep.json", "reduced/ablations.sweep.json"}) {
+  for (const char* file : {"reduced/table2.sweep.json", "reduced/ablations.sweep.json", "reduced/avm-schedule.sweep.json"}) {
     std::set<std::string> algorithms;
     for (const auto& cell : sweep::expand_file(kPaper + file)) {
       INFO(file << " cell " << sweep::describe(cell));
@@ -108,7 +108,7 @@ TEST_CASE("every cell of the reduced-scale sweeps runs 64/64 networks, whichever
     // starts from that plugin's own config.
     if (std::string(file) == "reduced/table2.sweep.json") CHECK(algorithms.count("gqe") == 1);
   }
-  CHECK(cells == 54 + 33);
+  CHECK(cells == 54 + 33 + 3);
 }
 
 TEST_CASE("every SIG cell of every paper sweep runs table 1's settings for its task", "[sweep][paper][sig]") {

@@ -23,7 +23,8 @@ TEST_CASE("the paper sweeps' algorithm and generator configs are valid for their
       {"cql", [](const nlohmann::json& j) { algorithms::CqlConfig::from_json(j); }}};
   const std::string dir = std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments/paper/";
   int cells = 0;
-  for (const char* sweep : {"table2", "switch-ablation", "avm-ablation", "less-interact", "algorithms"}) {
+  for (const char* sweep : {"table2", "switch-ablation", "avm-ablation", "less-interact", "algorithms", "reduced/table2",
+                            "reduced/ablations", "reduced/avm-schedule"}) {
     for (const auto& cell : sweep::expand_file(dir + sweep + ".sweep.json")) {
       INFO(sweep << ": " << sweep::describe(cell));
       const nlohmann::json& algorithm = cell.config.at("algorithm");
@@ -38,5 +39,5 @@ TEST_CASE("the paper sweeps' algorithm and generator configs are valid for their
       ++cells;
     }
   }
-  CHECK(cells == 500 + 225 + 135 + 225 + 150);
+  CHECK(cells == 500 + 225 + 135 + 225 + 150 + 54 + 33 + 3);
 }
