@@ -65,4 +65,11 @@ cc -O2 -o "$work/libm_dispatch" "$root/experiments/paper/reduced/libm_dispatch.c
 GLIBC_TUNABLES="$masked" "$work/libm_dispatch" > "$work/libm.masked"
 echo "libm, hash of 2M results per function, masked vs plain: $(join <(sort "$work/libm.plain") <(sort "$work/libm.masked") |
   awk '{ printf "%s %s; ", $1, ($2 == $3 ? "same" : "DIFFERS") }')"
+# Eigen's blocking: the layer products with other CPU models' cache sizes, portable and native.
+for flags in "" "-march=native"; do
+  c++ -std=c++20 -O3 -DNDEBUG $flags -DEIGEN_STACK_ALLOCATION_LIMIT=2097152 -I/usr/include/eigen3 \
+    -o "$work/eigen_blocking" "$root/experiments/paper/reduced/eigen_blocking.cpp"
+  echo "Eigen's products with other CPUs' cache sizes (compiled ${flags:-for plain x86-64, as SIGLAB_NATIVE=OFF}):"
+  "$work/eigen_blocking" | sed 's/^/  /'
+done
 echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-) (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '), model $(grep -m1 '^model' /proc/cpuinfo | cut -d: -f2 | tr -d ' '))"
