@@ -62,7 +62,7 @@ cp "$work/csv/run_results.csv" "$out/experiments/paper/reduced/runs.csv"
 avm_runs=$("$siglab" query --db "$db" --csv \
   "SELECT count(*) FROM runs r JOIN experiments x USING (experiment_id) WHERE x.name = 'reduced-avm-schedule'" | tail -1)
 if (( avm_runs > 0 )); then  # report refuses an experiment without runs (--no-run before its cells)
-  avm=(--experiment reduced-avm-schedule)
+  avm=(--experiment reduced-avm-schedule --paper "$root/experiments/paper/table2.paper.json")
   "$siglab" report --db "$db" "${avm[@]}" --format md --tables cells --out "$out/docs/reduced/avm-schedule.md"
   "$siglab" report --db "$db" "${avm[@]}" --format csv --out "$work/csv-avm" > /dev/null
   tail -n +2 "$work/csv-avm/run_results.csv" >> "$out/experiments/paper/reduced/runs.csv"
