@@ -11,6 +11,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -91,23 +94,22 @@ int main() {
     const std::vector<uint64_t> h = run_all(shapes);
     // Which batches (the depth of dW = G X^T) and widths (the depth of the other two) are involved.
     int differ = 0;
-    std::vector<int> batches, outs;
-    auto note = [](std::vector<int>& seen, int v) {
-      for (int s : seen)
-        if (s == v) return;
-      seen.push_back(v);
-    };
+    std::set<int> batches, outs;
     for (size_t i = 0; i < shapes.size(); ++i)
       if (h[i] != reference[i]) {
         ++differ;
-        note(batches, shapes[i].batch);
-        note(outs, shapes[i].out);
+        batches.insert(shapes[i].batch);
+        outs.insert(shapes[i].out);
       }
     differing_cpus += differ > 0;
     std::string which;
-    for (int b : batches) which += " " + std::to_string(b);
-    if (differ) which = ", batches" + which + ", widths out";
-    for (size_t i = 0; differ && i < outs.size(); ++i) which += " " + std::to_string(outs[i]);
+    if (differ) {
+      which = ", batches";
+      // Appended piecewise: `" " + std::to_string(...)` trips GCC 12's false -Wrestrict (PR 105329).
+      for (int b : batches) which.append(" ").append(std::to_string(b));
+      which += ", widths out";
+      for (int o : outs) which.append(" ").append(std::to_string(o));
+    }
     std::printf("%-40s %3d of %zu shapes differ%s\n", c.cpu, differ, shapes.size(), which.c_str());
   }
   Eigen::setCpuCacheSizes(l1, l2, l3);

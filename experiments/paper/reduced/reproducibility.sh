@@ -67,7 +67,7 @@ echo "libm, hash of 2M results per function, masked vs plain: $(join <(sort "$wo
   awk '{ printf "%s %s; ", $1, ($2 == $3 ? "same" : "DIFFERS") }')"
 # Eigen's blocking: the layer products with other CPU models' cache sizes, portable and native.
 for flags in "" "-march=native"; do
-  c++ -std=c++20 -O3 -DNDEBUG $flags -DEIGEN_STACK_ALLOCATION_LIMIT=2097152 -I/usr/include/eigen3 \
+  c++ -std=c++20 -O3 -DNDEBUG $flags -DEIGEN_STACK_ALLOCATION_LIMIT=2097152 -isystem /usr/include/eigen3 \
     -o "$work/eigen_blocking" "$root/experiments/paper/reduced/eigen_blocking.cpp"
   echo "Eigen's products with other CPUs' cache sizes (compiled ${flags:-for plain x86-64, as SIGLAB_NATIVE=OFF}):"
   "$work/eigen_blocking" | sed 's/^/  /'
