@@ -1,6 +1,7 @@
 #!/bin/bash
-# Does the same seed give the same numbers with another build, or on another CPU? Runs two short
-# cells (SM + SIG on Navigation: SAC, MCAC, SIG's three models; SAC on Lift: the ODE arm) with each
+# Does the same seed give the same numbers with another build, or on another CPU? Runs three short
+# cells (SM + SIG on Navigation: SAC, MCAC, SIG's three models; SAC on Lift: the ODE arm; CQL on
+# Navigation: batches of 1,024 and chunks of 992 columns, which Eigen blocks by L1d size) with each
 # siglab executable given, plainly and with glibc told to hide AVX2/FMA/AVX-512 from its run-time
 # dispatch (GLIBC_TUNABLES, standing in for an older CPU: libm picks its exp/log/tanh/pow variant by
 # CPU feature), and compares every scalar and episode with the first executable's plain run.
@@ -16,12 +17,14 @@
 # revision prints the same one exactly where it reproduces the rows bit for bit.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
-(( $# >= 2 )) || { sed -n 2,14p "${BASH_SOURCE[0]}" >&2; exit 2; }
+(( $# >= 2 )) || { sed -n 2,17p "${BASH_SOURCE[0]}" >&2; exit 2; }
 work=$1; shift
 mkdir -p "$work"
 masked="glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4,-AVX512F,-AVX512DQ,-AVX512VL"
+# name|config|settings (space-separated, each given to --set)
 cells=("navigation-sm-sig|$root/experiments/quickstart-sig.json|trainer.total_timesteps=4000"
-       "lift-sac|$root/experiments/paper/lift-sac.json|trainer.total_timesteps=2000")
+       "lift-sac|$root/experiments/paper/lift-sac.json|trainer.total_timesteps=2000"
+       "navigation-cql|$root/experiments/paper/algorithms/navigation-cql.json|trainer.total_timesteps=1500 algorithm.config.pretrain_updates=200")
 
 # Rows of a run that must match: every scalar point and episode (timings and events aside).
 rows() {
@@ -39,15 +42,17 @@ compare() {
 }
 
 for cell in "${cells[@]}"; do
-  IFS='|' read -r name config set <<< "$cell"
+  IFS='|' read -r name config settings <<< "$cell"
+  sets=()
+  for s in $settings; do sets+=(--set "$s"); done
   n=0
   for siglab in "$@"; do
     n=$((n + 1))
     for mode in plain masked; do
       db="$work/$name-$n-$mode.db"
       rm -f "$db" "$db-wal" "$db-shm"
-      if [[ $mode == masked ]]; then env GLIBC_TUNABLES="$masked" "$siglab" run "$config" --set "$set" --db "$db" --quiet
-      else "$siglab" run "$config" --set "$set" --db "$db" --quiet; fi
+      if [[ $mode == masked ]]; then env GLIBC_TUNABLES="$masked" "$siglab" run "$config" "${sets[@]}" --db "$db" --quiet
+      else "$siglab" run "$config" "${sets[@]}" --db "$db" --quiet; fi
       rows "$db" > "$db.rows"
     done
     build=$(sqlite3 "$work/$name-$n-plain.db" "SELECT 'native ' || json_extract(payload, '$.native') || ', arch ' || json_extract(payload, '$.march_native') || ', revision ' || json_extract(payload, '$.git_revision') FROM events WHERE kind = 'platform'")
