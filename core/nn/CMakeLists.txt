@@ -1,6 +1,7 @@
 # siglab_nn: the float32 network toolkit plugins link (Eigen MLP, Adam, tanh-Gaussian head).
 add_library(siglab_nn STATIC
   adam.cpp
+  blocking.cpp
   dense.cpp
   gemm.cpp
   init.cpp

@@ -1,5 +1,6 @@
 #include <siglab/nn/dense.hpp>
 
+#include <siglab/nn/blocking.hpp>
 #include <siglab/nn/gemm.hpp>
 
 namespace siglab::nn {
@@ -12,6 +13,7 @@ Dense::Dense(int in_features, int out_features, Activation a, std::size_t offset
     : in(in_features), out(out_features), ld(padded_ld(out_features)), act(a) {
   w_off = offset;
   b_off = offset + round16(static_cast<std::size_t>(ld) * static_cast<std::size_t>(in));
+  pin_eigen_blocking();  // before the first product any network of this library runs
 }
 
 std::size_t Dense::size() const {

@@ -5,6 +5,9 @@ siglab_add_test(siglab_nn_test
   LINK siglab_nn
   LABELS unit)
 
+# Its own executable: the pin it checks happens once per process, at the first layer built.
+siglab_add_test(siglab_nn_blocking_test SOURCES blocking_test.cpp LINK siglab_nn LABELS unit)
+
 siglab_add_test(siglab_targets_test SOURCES targets_test.cpp LINK siglab_nn siglab_rl LABELS unit)
 
 siglab_add_test(siglab_algorithms_nn_test
