@@ -43,11 +43,33 @@ std::string cpu_model() {
          cpuinfo_field("model") + " stepping " + cpuinfo_field("stepping") + ")";
 }
 
+// The vector extensions this build was compiled for, widest first. -march=native's name does not
+// tell them: GCC 12 names a Zen 5 "znver3" as it does a Zen 3 and still enables AVX-512, and the
+// products' kernels, so their bits, follow the extensions (docs/results.md).
+namespace {
+std::string compiled_isa() {
+  std::string isa;
+#if defined(__AVX512F__)
+  isa += " avx512f";
+#endif
+#if defined(__AVX2__)
+  isa += " avx2";
+#endif
+#if defined(__FMA__)
+  isa += " fma";
+#endif
+#if defined(__SSE2__)
+  isa += " sse2";
+#endif
+  return isa.empty() ? isa : isa.substr(1);
+}
+}  // namespace
+
 nlohmann::json platform_payload() {
   return {{"host", hostname()},         {"cpu", cpu_model()},
           {"compiler", kCompiler},      {"build_type", kBuildType},
           {"native", kNativeBuild},     {"march_native", kNativeArch},
-          {"flags", kBuildFlags},
+          {"flags", kBuildFlags},       {"isa", compiled_isa()},
           {"git_revision", kGitRevision}};
 }
 

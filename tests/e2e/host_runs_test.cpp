@@ -70,6 +70,9 @@ TEST_CASE("a run records the CPU model and the build's flags it ran with, for re
   const bool native = field("native") == "1";
   CHECK(native == (field("flags").find("-march=native") != std::string::npos));
   if (!native) CHECK(field("march_native").empty());
+  // isa names the vector extensions compiled in; a portable build has x86-64's baseline only.
+  CHECK_THAT(field("isa"), Catch::EndsWith("sse2"));
+  if (!native) CHECK(field("isa") == "sse2");
 }
 
 TEST_CASE("overrides with --set are applied and recorded in the stored config", "[e2e]") {
