@@ -195,13 +195,15 @@ void gemm_table() {
       const double t = seconds_per_call(f, 0.15);
       const double flops = 2.0 * s.m * s.k * s.n;
       std::printf("%-34s %8s %8.1f %10.1f\n", s.name, padded ? "padded" : "dense", t * 1e6, flops / t / 1e9);
-      // The layers' own kernel (nn/gemm.hpp) where it takes the shape: forward and weight gradient.
+      // The layers' own kernel (nn/gemm.hpp) where it takes the shape: forward, weight and input gradient.
       // Each returns whether the kernel took the shape (it declines others without writing).
       std::function<bool()> k;
       if (s.kind == 0)
         k = [&] { return nn::gemm_nn(nn::map_of((const float*)A, s.m, s.k, lda), nn::map_of((const float*)Bm, s.k, s.n, ldb), nn::map_of(C, s.m, s.n, ldc), false); };
       else if (s.kind == 1)
         k = [&] { return nn::gemm_nt(nn::map_of((const float*)A, s.m, s.n, lda), nn::map_of((const float*)Bm, s.k, s.n, ldb), nn::map_of(C, s.m, s.k, ldc), false); };
+      else
+        k = [&] { return nn::gemm_tn(nn::map_of((const float*)A, s.k, s.m, lda), nn::map_of((const float*)Bm, s.k, s.n, ldb), nn::map_of(C, s.m, s.n, ldc)); };
       if (padded && k && k()) {
         const double tk = seconds_per_call([&] { k(); }, 0.15);
         std::printf("%-34s %8s %8.1f %10.1f\n", s.name, "kernel", tk * 1e6, flops / tk / 1e9);

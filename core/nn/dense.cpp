@@ -45,7 +45,7 @@ void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* g
     if (!gemm_nt(g, x, weight(grads), true)) weight(grads).noalias() += g * x.transpose();
     bias(grads) += g.rowwise().sum();
   }
-  if (dx) dx->noalias() = weight(params).transpose() * g;
+  if (dx && !gemm_tn(weight(params), g, *dx)) dx->noalias() = weight(params).transpose() * g;
 }
 
 }  // namespace siglab::nn

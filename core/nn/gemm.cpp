@@ -1,5 +1,7 @@
 #include <siglab/nn/gemm.hpp>
 
+#include <vector>
+
 #if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
 #include <immintrin.h>
 #define SIGLAB_GEMM_KERNEL 1
@@ -8,6 +10,11 @@
 namespace siglab::nn {
 
 #if defined(SIGLAB_GEMM_KERNEL)
+// GCC 12's unpack and shuffle intrinsics start from an "undefined" vector written `__m512 __Y = __Y;`,
+// which -Wuninitialized reports where they are inlined (GCC bug 105593, fixed in GCC 13).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 namespace {
 
 // The vector the kernel runs on: 16 floats of AVX-512 (32 registers: a 32 x 12 tile of C in 24),
@@ -24,6 +31,32 @@ struct Vec {
   static type fmadd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
   static type add(type a, type b) { return _mm512_add_ps(a, b); }
   static type max(type a, type b) { return _mm512_max_ps(a, b); }
+  // dst[j ldd + i] = src[i lds + j] for a 16 x 16 block: pairs interleaved within 128-bit lanes,
+  // then quadruples, then the lanes themselves exchanged in two steps.
+  static void transpose(const float* src, long lds, float* dst, long ldd) {
+    type r[16], t[16], u[16];
+    for (int i = 0; i < 16; ++i) r[i] = load(src + i * lds);
+    for (int i = 0; i < 16; i += 2) {
+      t[i] = _mm512_unpacklo_ps(r[i], r[i + 1]);
+      t[i + 1] = _mm512_unpackhi_ps(r[i], r[i + 1]);
+    }
+    for (int g = 0; g < 16; g += 4) {  // u[g + q], lane L: rows g..g+3 at element 4 L + q
+      u[g] = _mm512_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(1, 0, 1, 0));
+      u[g + 1] = _mm512_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(3, 2, 3, 2));
+      u[g + 2] = _mm512_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(1, 0, 1, 0));
+      u[g + 3] = _mm512_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    for (int q = 0; q < 4; ++q) {
+      const type x01 = _mm512_shuffle_f32x4(u[q], u[4 + q], _MM_SHUFFLE(1, 0, 1, 0));
+      const type y01 = _mm512_shuffle_f32x4(u[q], u[4 + q], _MM_SHUFFLE(3, 2, 3, 2));
+      const type x23 = _mm512_shuffle_f32x4(u[8 + q], u[12 + q], _MM_SHUFFLE(1, 0, 1, 0));
+      const type y23 = _mm512_shuffle_f32x4(u[8 + q], u[12 + q], _MM_SHUFFLE(3, 2, 3, 2));
+      store(dst + q * ldd, _mm512_shuffle_f32x4(x01, x23, _MM_SHUFFLE(2, 0, 2, 0)));
+      store(dst + (4 + q) * ldd, _mm512_shuffle_f32x4(x01, x23, _MM_SHUFFLE(3, 1, 3, 1)));
+      store(dst + (8 + q) * ldd, _mm512_shuffle_f32x4(y01, y23, _MM_SHUFFLE(2, 0, 2, 0)));
+      store(dst + (12 + q) * ldd, _mm512_shuffle_f32x4(y01, y23, _MM_SHUFFLE(3, 1, 3, 1)));
+    }
+  }
 };
 #else
 struct Vec {
@@ -36,6 +69,25 @@ struct Vec {
   static type fmadd(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
   static type add(type a, type b) { return _mm256_add_ps(a, b); }
   static type max(type a, type b) { return _mm256_max_ps(a, b); }
+  // dst[j ldd + i] = src[i lds + j] for an 8 x 8 block, as the AVX-512 one in 128-bit lanes.
+  static void transpose(const float* src, long lds, float* dst, long ldd) {
+    type r[8], t[8], u[8];
+    for (int i = 0; i < 8; ++i) r[i] = load(src + i * lds);
+    for (int i = 0; i < 8; i += 2) {
+      t[i] = _mm256_unpacklo_ps(r[i], r[i + 1]);
+      t[i + 1] = _mm256_unpackhi_ps(r[i], r[i + 1]);
+    }
+    for (int g = 0; g < 8; g += 4) {
+      u[g] = _mm256_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(1, 0, 1, 0));
+      u[g + 1] = _mm256_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(3, 2, 3, 2));
+      u[g + 2] = _mm256_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(1, 0, 1, 0));
+      u[g + 3] = _mm256_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    for (int q = 0; q < 4; ++q) {
+      store(dst + q * ldd, _mm256_permute2f128_ps(u[q], u[4 + q], 0x20));
+      store(dst + (4 + q) * ldd, _mm256_permute2f128_ps(u[q], u[4 + q], 0x31));
+    }
+  }
 };
 #endif
 constexpr int kTileRows = 2 * Vec::kLanes;  // two vectors of A's column per reduction step
@@ -89,20 +141,46 @@ inline void tile(const float* a, long lda, const float* b, long ldb, float* c, l
   }
 }
 
-// Row blocks of kTileRows outside (A's panel stays in L1 while B's columns stream past it),
-// columns in tiles of kWideCols, then 4, then 1.
+// One row block of C: columns in tiles of kWideCols, then 4, then 1, over A's panel of kTileRows
+// rows (it stays in L1 while B's columns stream past it).
+template <bool kTransposed>
+void row_block(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int k, int n, bool accumulate,
+               const Epilogue& rows) {
+  constexpr int wide = Vec::kWideCols;
+  const auto column = [&](int j) { return kTransposed ? b + j : b + j * ldb; };
+  int j = 0;
+  for (; j + wide <= n; j += wide) tile<wide, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+  for (; j + 4 <= n; j += 4) tile<4, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+  for (; j < n; ++j) tile<1, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+}
+
 template <bool kTransposed>
 void product(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int m, int k, int n,
              bool accumulate, const Epilogue& epilogue = {}) {
-  constexpr int wide = Vec::kWideCols;
-  const auto column = [&](int j) { return kTransposed ? b + j : b + j * ldb; };
+  for (int i = 0; i < m; i += kTileRows)
+    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, n, accumulate,
+                           Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
+}
+
+// C = A^T B with A (k x m): A^T's rows are A's columns, strided in the tile's direction, so each row
+// block's kTileRows columns of A are first copied into a panel laid out as a forward product's A
+// (panel[kk * kTileRows + r] = A(kk, i + r)). The copy is 1/n of the block's multiply-adds; the
+// buffer is per thread and only grows, so a warm update allocates nothing.
+void product_tn(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int m, int k, int n) {
+  thread_local std::vector<float> panel;
+  if (panel.size() < static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(k))
+    panel.resize(static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(k));
+  constexpr int h = Vec::kLanes;
+  const int whole = k / h * h;  // the depth that whole h x h blocks cover; the rest one by one
   for (int i = 0; i < m; i += kTileRows) {
-    const Epilogue rows{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu};
-    int j = 0;
-    for (; j + wide <= n; j += wide)
-      tile<wide, kTransposed>(a + i, lda, column(j), ldb, c + i + j * ldc, ldc, k, accumulate, rows);
-    for (; j + 4 <= n; j += 4) tile<4, kTransposed>(a + i, lda, column(j), ldb, c + i + j * ldc, ldc, k, accumulate, rows);
-    for (; j < n; ++j) tile<1, kTransposed>(a + i, lda, column(j), ldb, c + i + j * ldc, ldc, k, accumulate, rows);
+    for (int r = 0; r < kTileRows; r += h)
+      for (int kk = 0; kk < whole; kk += h)
+        Vec::transpose(a + (i + r) * lda + kk, lda, panel.data() + static_cast<std::size_t>(kk) * kTileRows + r, kTileRows);
+    for (int r = 0; r < kTileRows; ++r) {
+      const float* column = a + (i + r) * lda;
+      for (int kk = whole; kk < k; ++kk) panel[static_cast<std::size_t>(kk) * kTileRows + r] = column[kk];
+    }
+    row_block<false>(panel.data(), kTileRows, b, ldb, c + i, ldc, k, n, false, Epilogue{});
   }
 }
 
@@ -134,6 +212,18 @@ bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate) {
   return true;
 #else
   (void)a, (void)x, (void)c, (void)accumulate;
+  return false;
+#endif
+}
+
+bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c) {
+#if defined(SIGLAB_GEMM_KERNEL)
+  if (c.rows() % kTileRows != 0 || a.cols() != c.rows() || a.rows() != b.rows() || b.cols() != c.cols()) return false;
+  product_tn(a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(),
+             static_cast<int>(c.rows()), static_cast<int>(a.rows()), static_cast<int>(c.cols()));
+  return true;
+#else
+  (void)a, (void)b, (void)c;
   return false;
 #endif
 }

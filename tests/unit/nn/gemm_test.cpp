@@ -1,5 +1,5 @@
 // The layers' product kernel (siglab/nn/gemm.hpp; AVX-512 or AVX2, whichever the build targets)
-// against Eigen's products: every column tail (tiles of 12 or 6, then 4 and 1), reductions of 1 to
+// against Eigen's products, for W X, G X^T and W^T G: every column tail (tiles of 12 or 6, then 4 and 1), reductions of 1 to
 // 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
 // of its tile's, or a build with neither ISA) it must say so and leave the destination alone,
 // since the layers then fall back to Eigen on the same memory.
@@ -89,6 +89,27 @@ TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") 
       }
 }
 
+TEST_CASE("gemm_tn computes C = A^T B like Eigen, on strided operands, panel after panel", "[nn][gemm]") {
+  std::mt19937 rng(13);
+  // m up to 96: three AVX-512 panels or six AVX2 ones, each copied over the one before.
+  for (int m : {16, 32, 48, 64, 96})
+    for (int k : {1, 2, 7, 64, 300})
+      for (int n : {1, 4, 5, 12, 13, 29, 256}) {
+        INFO("m " << m << " k " << k << " n " << n);
+        Strided a(k, m, 3, rng), b(k, n, 5, rng), c(m, n, 7, rng);
+        const Eigen::MatrixXf expected = a.cmap().transpose() * b.cmap();
+        const std::vector<float> before = c.data;
+        REQUIRE(nn::gemm_tn(a.cmap(), b.cmap(), c.map()) == kernel_takes(m));
+        if (!kernel_takes(m)) {
+          CHECK(c.data == before);
+          continue;
+        }
+        check_close(expected, c.cmap(), k);
+        for (int j = 0; j < n; ++j)
+          for (int i = m; i < c.ld; ++i) REQUIRE(c.data[std::size_t(j) * c.ld + i] == before[std::size_t(j) * c.ld + i]);
+      }
+}
+
 TEST_CASE("gemm_nn's epilogue adds the bias and applies ReLU exactly as a separate pass would", "[nn][gemm]") {
   std::mt19937 rng(5);
   for (int m : {16, 32, 64})
@@ -137,6 +158,8 @@ TEST_CASE("the kernel declines shapes it does not take and leaves C alone", "[nn
       const std::vector<float> before = c.data;
       CHECK_FALSE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false));
       CHECK_FALSE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), true));
+      Strided w(8, m, 0, rng);
+      CHECK_FALSE(nn::gemm_tn(w.cmap(), b.cmap(), c.map()));
       CHECK(c.data == before);
     }
   }
@@ -145,6 +168,7 @@ TEST_CASE("the kernel declines shapes it does not take and leaves C alone", "[nn
     const std::vector<float> before = c.data;
     CHECK_FALSE(nn::gemm_nn(a.cmap(), b.cmap(), c.map(), false));
     CHECK_FALSE(nn::gemm_nt(a.cmap(), x.cmap(), c.map(), false));
+    CHECK_FALSE(nn::gemm_tn(b.cmap(), b.cmap(), c.map()));  // b^T is 12 x 9 against C's 32 x 12
     CHECK(c.data == before);
   }
 }

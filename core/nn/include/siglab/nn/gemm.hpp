@@ -1,13 +1,14 @@
-// siglab nn: the products of the layers' forward pass (Y = W X) and weight gradient (dW = G X^T)
-// on a hand-written kernel, where Eigen's general one reaches 55-70% of the core's FMA peak
-// (docs/performance.md). Operands are used in place, column-major with their strides: a layer's W
-// is already laid out for it, so nothing is packed. The kernel holds a tile of C in registers and
-// runs the whole reduction over it: each step loads two vectors of A's column and broadcasts a
-// row of B. With AVX-512 the tile is 32 x 12 (24 of 32 registers), with AVX2 and FMA 16 x 6 (12 of
-// 16). It handles outputs whose row count is a multiple of the tile's rows (gemm_row_multiple();
-// every hidden width here); anything else, or a build with neither ISA (SIGLAB_NATIVE=OFF), is
-// left to Eigen: the functions then return false and do nothing. The input gradient (dX = W^T G)
-// stays on Eigen: the kernel on a transposed copy of W measured no faster.
+// siglab nn: the products of the layers' forward pass (Y = W X), weight gradient (dW = G X^T) and
+// input gradient (dX = W^T G) on a hand-written kernel, where Eigen's general one reaches 55-70% of
+// the core's FMA peak (docs/performance.md). Operands are used in place, column-major with their
+// strides: a layer's W is already laid out for the forward product, so nothing is packed there.
+// The kernel holds a tile of C in registers and runs the whole reduction over it: each step loads
+// two vectors of A's column and broadcasts a row of B. With AVX-512 the tile is 32 x 12 (24 of 32
+// registers), with AVX2 and FMA 16 x 6 (12 of 16). It handles outputs whose row count is a
+// multiple of the tile's rows (gemm_row_multiple(); every hidden width here); anything else, or a
+// build with neither ISA (SIGLAB_NATIVE=OFF), is left to Eigen: the functions then return false
+// and do nothing. For the input gradient A = W^T, whose columns are strided, so each row block of
+// it is first copied into a panel by 16 x 16 (AVX2: 8 x 8) transposes in registers.
 #pragma once
 
 #include <siglab/nn/matrix.hpp>
@@ -29,5 +30,8 @@ int gemm_row_multiple();
 bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epilogue& epilogue = {});
 // c = a x^T (or c += a x^T): a (m x k), x (n x k), c (m x n).
 bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate);
+// c = a^T b: a (k x m), b (k x n), c (m x n); the input gradient dX = W^T G. a's columns are
+// copied into the kernel's row panels first (A^T's rows are strided the other way).
+bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c);
 
 }  // namespace siglab::nn
