@@ -6,6 +6,11 @@
 #include <immintrin.h>
 #define SIGLAB_GEMM_KERNEL 1
 #endif
+// The input gradient's panels: with AVX-512 only. With AVX2 (measured as AVX2 code on a Zen 5 and,
+// earlier, on a Zen 3) the transposes cost what the tiles gain over Eigen's AVX2 kernel.
+#if defined(__AVX512F__)
+#define SIGLAB_GEMM_TN 1
+#endif
 
 namespace siglab::nn {
 
@@ -69,25 +74,6 @@ struct Vec {
   static type fmadd(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
   static type add(type a, type b) { return _mm256_add_ps(a, b); }
   static type max(type a, type b) { return _mm256_max_ps(a, b); }
-  // dst[j ldd + i] = src[i lds + j] for an 8 x 8 block, as the AVX-512 one in 128-bit lanes.
-  static void transpose(const float* src, long lds, float* dst, long ldd) {
-    type r[8], t[8], u[8];
-    for (int i = 0; i < 8; ++i) r[i] = load(src + i * lds);
-    for (int i = 0; i < 8; i += 2) {
-      t[i] = _mm256_unpacklo_ps(r[i], r[i + 1]);
-      t[i + 1] = _mm256_unpackhi_ps(r[i], r[i + 1]);
-    }
-    for (int g = 0; g < 8; g += 4) {
-      u[g] = _mm256_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(1, 0, 1, 0));
-      u[g + 1] = _mm256_shuffle_ps(t[g], t[g + 2], _MM_SHUFFLE(3, 2, 3, 2));
-      u[g + 2] = _mm256_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(1, 0, 1, 0));
-      u[g + 3] = _mm256_shuffle_ps(t[g + 1], t[g + 3], _MM_SHUFFLE(3, 2, 3, 2));
-    }
-    for (int q = 0; q < 4; ++q) {
-      store(dst + q * ldd, _mm256_permute2f128_ps(u[q], u[4 + q], 0x20));
-      store(dst + (4 + q) * ldd, _mm256_permute2f128_ps(u[q], u[4 + q], 0x31));
-    }
-  }
 };
 #endif
 constexpr int kTileRows = 2 * Vec::kLanes;  // two vectors of A's column per reduction step
@@ -162,6 +148,7 @@ void product(const float* a, long lda, const float* b, long ldb, float* c, long 
                            Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
 }
 
+#if defined(SIGLAB_GEMM_TN)
 // C = A^T B with A (k x m): A^T's rows are A's columns, strided in the tile's direction, so each row
 // block's kTileRows columns of A are first copied into a panel laid out as a forward product's A
 // (panel[kk * kTileRows + r] = A(kk, i + r)). The copy is 1/n of the block's multiply-adds; the
@@ -183,12 +170,19 @@ void product_tn(const float* a, long lda, const float* b, long ldb, float* c, lo
     row_block<false>(panel.data(), kTileRows, b, ldb, c + i, ldc, k, n, false, Epilogue{});
   }
 }
+#endif
 
 }  // namespace
 
 int gemm_row_multiple() { return kTileRows; }
 #else
 int gemm_row_multiple() { return 0; }
+#endif
+
+#if defined(SIGLAB_GEMM_TN)
+int gemm_tn_row_multiple() { return kTileRows; }
+#else
+int gemm_tn_row_multiple() { return 0; }
 #endif
 
 bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epilogue& epilogue) {
@@ -217,7 +211,7 @@ bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate) {
 }
 
 bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c) {
-#if defined(SIGLAB_GEMM_KERNEL)
+#if defined(SIGLAB_GEMM_TN)
   if (c.rows() % kTileRows != 0 || a.cols() != c.rows() || a.rows() != b.rows() || b.cols() != c.cols()) return false;
   product_tn(a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(),
              static_cast<int>(c.rows()), static_cast<int>(a.rows()), static_cast<int>(c.cols()));

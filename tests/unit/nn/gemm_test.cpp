@@ -20,6 +20,8 @@ namespace {
 const int kRowMultiple = nn::gemm_row_multiple();
 const bool kKernelBuilt = kRowMultiple > 0;
 bool kernel_takes(int rows) { return kKernelBuilt && rows % kRowMultiple == 0; }
+// The input gradient's panels: AVX-512 builds only.
+bool tn_takes(int rows) { return nn::gemm_tn_row_multiple() > 0 && rows % nn::gemm_tn_row_multiple() == 0; }
 
 // A column-major matrix with `pad` spare rows per column, so the kernel must honour the stride.
 struct Strided {
@@ -45,10 +47,13 @@ void check_close(const Eigen::MatrixXf& expected, nn::ConstMatMap got, int k) {
 TEST_CASE("the kernel is built where the target has AVX-512, or AVX2 with FMA", "[nn][gemm]") {
 #if defined(__AVX512F__)
   CHECK(kRowMultiple == 32);
+  CHECK(nn::gemm_tn_row_multiple() == 32);
 #elif defined(__AVX2__) && defined(__FMA__)
   CHECK(kRowMultiple == 16);
+  CHECK(nn::gemm_tn_row_multiple() == 0);
 #else
   CHECK(kRowMultiple == 0);
+  CHECK(nn::gemm_tn_row_multiple() == 0);
 #endif
 }
 
@@ -91,7 +96,7 @@ TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") 
 
 TEST_CASE("gemm_tn computes C = A^T B like Eigen, on strided operands, panel after panel", "[nn][gemm]") {
   std::mt19937 rng(13);
-  // m up to 96: three AVX-512 panels or six AVX2 ones, each copied over the one before.
+  // m up to 96: three panels, each copied over the one before.
   for (int m : {16, 32, 48, 64, 96})
     for (int k : {1, 2, 7, 64, 300})
       for (int n : {1, 4, 5, 12, 13, 29, 256}) {
@@ -99,8 +104,8 @@ TEST_CASE("gemm_tn computes C = A^T B like Eigen, on strided operands, panel aft
         Strided a(k, m, 3, rng), b(k, n, 5, rng), c(m, n, 7, rng);
         const Eigen::MatrixXf expected = a.cmap().transpose() * b.cmap();
         const std::vector<float> before = c.data;
-        REQUIRE(nn::gemm_tn(a.cmap(), b.cmap(), c.map()) == kernel_takes(m));
-        if (!kernel_takes(m)) {
+        REQUIRE(nn::gemm_tn(a.cmap(), b.cmap(), c.map()) == tn_takes(m));
+        if (!tn_takes(m)) {
           CHECK(c.data == before);
           continue;
         }

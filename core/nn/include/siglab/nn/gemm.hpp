@@ -8,7 +8,8 @@
 // multiple of the tile's rows (gemm_row_multiple(); every hidden width here); anything else, or a
 // build with neither ISA (SIGLAB_NATIVE=OFF), is left to Eigen: the functions then return false
 // and do nothing. For the input gradient A = W^T, whose columns are strided, so each row block of
-// it is first copied into a panel by 16 x 16 (AVX2: 8 x 8) transposes in registers.
+// it is first copied into a panel by 16 x 16 transposes in registers; that one runs with AVX-512
+// only (with AVX2 the transposes cost what the tiles gain: docs/performance.md).
 #pragma once
 
 #include <siglab/nn/matrix.hpp>
@@ -30,6 +31,8 @@ int gemm_row_multiple();
 bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epilogue& epilogue = {});
 // c = a x^T (or c += a x^T): a (m x k), x (n x k), c (m x n).
 bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate);
+// The row count gemm_tn takes a multiple of: 32 with AVX-512, else 0 (Eigen computes W^T G).
+int gemm_tn_row_multiple();
 // c = a^T b: a (k x m), b (k x n), c (m x n); the input gradient dX = W^T G. a's columns are
 // copied into the kernel's row panels first (A^T's rows are strided the other way).
 bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c);
