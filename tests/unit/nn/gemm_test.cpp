@@ -59,7 +59,8 @@ TEST_CASE("the kernel is built where the target has AVX-512, or AVX2 with FMA", 
 
 TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
   std::mt19937 rng(7);
-  for (int m : {16, 32, 48, 64, 96})
+  // 128 and 160 rows: four and five row blocks of AVX-512 tiles (eight and ten of AVX2).
+  for (int m : {16, 32, 48, 64, 96, 128, 160})
     for (int k : {1, 2, 7, 64, 300})
       for (int n : {1, 3, 4, 5, 11, 12, 13, 16, 17, 29, 256}) {
         for (bool accumulate : {false, true}) {
@@ -136,6 +137,27 @@ TEST_CASE("gemm_nn's epilogue adds the bias and applies ReLU exactly as a separa
           for (int i = 0; i < m; ++i) REQUIRE(c.cmap()(i, j) == expected(i, j));  // bit for bit
         if (relu) CHECK((Eigen::MatrixXf(c.cmap()).array() >= 0.0f).all());
       }
+}
+
+TEST_CASE("a column alone gets the bits it gets among four, bias and ReLU included", "[nn][gemm]") {
+  // Acting and imagination run batches of one; their products must sum as a batch's would.
+  if (!kKernelBuilt) return;
+  std::mt19937 rng(17);
+  for (int m : {32, 128, 160, 256}) {
+    INFO("m " << m);
+    Strided a(m, 300, 3, rng), b(300, 4, 2, rng), four(m, 4, 1, rng);
+    std::vector<float> bias(static_cast<std::size_t>(m));
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (float& x : bias) x = u(rng);
+    const nn::Epilogue epilogue{bias.data(), true};
+    REQUIRE(nn::gemm_nn(a.cmap(), b.cmap(), four.map(), false, epilogue));
+    for (int j = 0; j < 4; ++j) {
+      Strided one(m, 1, 0, rng);
+      const nn::ConstMatMap column = nn::map_of(static_cast<const float*>(b.data.data()) + std::size_t(j) * b.ld, 300, 1, b.ld);
+      REQUIRE(nn::gemm_nn(a.cmap(), column, one.map(), false, epilogue));
+      for (int i = 0; i < m; ++i) REQUIRE(one.cmap()(i, 0) == four.cmap()(i, j));  // bit for bit
+    }
+  }
 }
 
 TEST_CASE("gemm_nn's ReLU passes a NaN on instead of clamping it to 0", "[nn][gemm]") {
