@@ -10,7 +10,9 @@
 // the value at L_ssg = l0/2. Each phase is timed in thread CPU time (robust on a shared machine, where
 // wall time also counts the waits for a core) and in wall time; the table's ms are CPU ms.
 //
-//   siglab_sig_bench [timesteps=300] [rounds=3] [lift|navigation] [train_every=1]
+//   siglab_sig_bench [timesteps=300] [rounds=3] [lift|navigation] [train_every=1] [hidden=256]
+// hidden: the width of both layers of SAC's networks and of SSG's three models (the reduced-scale
+// experiments run 64).
 #include "imagination.hpp"
 #include "reward_filter.hpp"
 #include "sac.hpp"
@@ -90,15 +92,20 @@ int main(int argc, char** argv) {
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
   const bool navigation = argc > 3 && std::string(argv[3]) == "navigation";
   const int train_every = argc > 4 ? std::max(1, std::atoi(argv[4])) : 1;
+  const int hidden = argc > 5 ? std::max(1, std::atoi(argv[5])) : 256;
   if (navigation) kObs = kAct = 2;
   const uint32_t h_env = navigation ? 100 : 50;
   sdk::Rng rng(1);
   const rl::BatchStorage data = synthetic(rng);
   const siglab_batch batch = data.view();
 
-  algorithms::Sac sac(algorithms::SacConfig::defaults(), kObs, kAct, 2);
+  algorithms::SacConfig sac_config = algorithms::SacConfig::defaults();
+  sac_config.hidden = {hidden, hidden};
+  algorithms::Sac sac(sac_config, kObs, kAct, 2);
   sdk::Rng init(3);
-  sig::Ssg ssg(sig::SsgOptions{}, kObs, kAct, init);
+  sig::SsgOptions ssg_options;
+  ssg_options.hidden = {hidden, hidden};
+  sig::Ssg ssg(ssg_options, kObs, kAct, init);
   // Lift's levels: -1 (not lifted), 0 (lifted, terminal); Navigation's -100 (collision), -1, 0
   // (goal), the first and last terminal. eps0 is widened so that the untrained RIM's predictions
   // count as certain and every trajectory runs its full H steps (worst case).
@@ -116,9 +123,9 @@ int main(int argc, char** argv) {
     ssg.update(batch);
   }
 
-  std::printf("SAC vs SAC + SIG per timestep, %s: obs %d, act %d, batch %u, nets 256x256 (SSG: three Linear "
+  std::printf("SAC vs SAC + SIG per timestep, %s: obs %d, act %d, batch %u, nets %dx%d (SSG: three Linear "
               "layers), SSG trained every %d timestep(s)\n",
-              navigation ? "navigation" : "lift", kObs, kAct, kBatch, train_every);
+              navigation ? "navigation" : "lift", kObs, kAct, kBatch, hidden, hidden, train_every);
   std::printf("%-6s %-4s %-4s %10s %10s %11s %11s %6s %10s\n", "round", "H", "B", "sac_ms", "ssg_ms", "imagine_ms",
               "sac+sig_ms", "ratio", "wall_ratio");
   const uint32_t horizons[] = {h_env, h_env / 2};

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 using namespace siglab;
 
 namespace {
@@ -114,4 +116,28 @@ TEST_CASE("estimate: what the table lacks counts as 0 and is noted, and the buil
   CHECK(sweep::format_cpu_time(7200) == "2.00 CPU h");
   CHECK(sweep::format_cpu_time(90) == "1.5 CPU min");
   CHECK(sweep::format_cpu_time(12) == "12 CPU s");
+}
+
+TEST_CASE("every cost table in experiments/costs loads and prices the tasks, algorithms and SIG it lists",
+          "[sweep][estimate]") {
+  int tables = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SIGLAB_TEST_SOURCE_DIR) + "/experiments/costs")) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path().string());
+    ++tables;
+    const nlohmann::json costs = sweep::load_costs(entry.path().string());
+    CHECK(!costs.value("machine", "").empty());  // whose figures these are
+    for (const char* algo : {"sac", "td3", "gqe", "oefd", "cql"}) CHECK(costs.at("update_ms").contains(algo));
+    for (const char* task : {"navigation", "lift", "door", "push", "extraction"}) CHECK(costs.at("env_step_us").contains(task));
+    // SAC + SIG on Lift at the reduced sweeps' 64/64: every entry found, nothing scaled or missing.
+    sweep::CellWork w = sac_on_lift();
+    w.hidden = w.generator_hidden = {64, 64};
+    w.generator = "sig";
+    const sweep::CellEstimate e = sweep::estimate(w, costs);
+    CHECK(e.notes.empty());
+    CHECK(e.update_s > 0);
+    CHECK(e.env_s > 0);
+    CHECK(e.generator_s > 0);
+  }
+  CHECK(tables >= 1);
 }
