@@ -21,6 +21,7 @@ namespace {
 // length 5 (68.8 ms per env step); its 20 policy updates per step are priced as updates.
 const char* const kBuiltin = R"json({
   "machine": "Intel Xeon (Sapphire Rapids class, AVX-512) VM, 1 thread, 2026-12-18, obs/act 2/2",
+  "dims": "2/2",
   "update_ms": {
     "sac": {"256x256": 5.2, "64x64": 0.60},
     "td3": {"256x256": 3.6, "64x64": 0.43},
@@ -68,19 +69,53 @@ double macs(const std::vector<int>& hidden) {
   return std::max(m, 1.0);
 }
 
-// The entry of table (keyed by widths) for hidden: exact, or the nearest listed width scaled by
-// the multiply-add ratio (a note says so); 0 and a note when the table has nothing.
-double lookup(const json& table, const std::vector<int>& hidden, const std::string& what, CellEstimate& e) {
+// The cell's task dimensions (0 when unknown) and the dims the table's plain entries were measured at.
+struct Dims {
+  uint32_t obs = 0, act = 0;
+  std::string table = "2/2";
+};
+
+// "obs/act", e.g. "42/7", of a task; and its obs + act from such a string (0 when malformed).
+std::string dims_key(uint32_t obs, uint32_t act) { return std::to_string(obs) + "/" + std::to_string(act); }
+uint32_t dims_size(const std::string& dims) {
+  uint32_t obs = 0, act = 0;
+  return std::sscanf(dims.c_str(), "%u/%u", &obs, &act) == 2 ? obs + act : 0;
+}
+
+// The entry of table for hidden and the task's obs/act. Keys are widths ("64x64": measured at the
+// table's "dims", 2/2 unless it says) or widths and dims ("64x64@42/7"). At the cell's widths the
+// entry nearest in obs + act is taken (a note says when it is not the cell's own); at other widths
+// the nearest listed plain width, scaled by the multiply-add ratio (a note says so); 0 and a note
+// when the table has nothing.
+double lookup(const json& table, const std::vector<int>& hidden, const Dims& dims, const std::string& what,
+              CellEstimate& e) {
   if (!table.is_object() || table.empty()) {
     e.notes.push_back("no benchmarked cost for " + what + ": counted as 0");
     return 0.0;
   }
   const std::string key = widths_key(hidden);
-  if (table.contains(key)) return table.at(key).get<double>();
+  const std::string want_dims = dims.obs + dims.act > 0 ? dims_key(dims.obs, dims.act) : dims.table;
+  std::string nearest;
+  uint32_t nearest_gap = UINT32_MAX;
+  for (const auto& [k, v] : table.items()) {
+    const size_t at = k.find('@');
+    if (k.substr(0, at) != key) continue;
+    const std::string k_dims = at == std::string::npos ? dims.table : k.substr(at + 1);
+    const uint32_t a = dims_size(k_dims), b = dims_size(want_dims);
+    const uint32_t gap = k_dims == want_dims ? 0 : (a > b ? a - b : b - a) + 1;
+    if (gap < nearest_gap) nearest = k, nearest_gap = gap;
+  }
+  if (!nearest.empty()) {
+    if (nearest_gap > 0 && !key.empty())  // without networks the dims change nothing
+      e.notes.push_back(what + " for obs/act " + want_dims + " taken from the figure at " +
+                        (nearest.find('@') == std::string::npos ? dims.table : nearest.substr(nearest.find('@') + 1)));
+    return table.at(nearest).get<double>();
+  }
   const double want = macs(hidden);
   std::string best;
   double best_gap = INFINITY;
   for (const auto& [k, v] : table.items()) {
+    if (k.find('@') != std::string::npos) continue;  // widths only, at the table's dims
     const double gap = k.empty() ? INFINITY : std::abs(std::log(macs(widths_of(k)) / want));
     if (best.empty() || gap < best_gap) best = k, best_gap = gap;
   }
@@ -115,8 +150,9 @@ CellEstimate estimate(const CellWork& w, const json& costs) {
   e.updates = double(std::max<int64_t>(0, w.total_timesteps - w.learning_starts)) * std::max(1u, w.updates_per_step) +
               w.pretrain_updates;
   const std::string& algo = w.algorithm;
-  double per_update = lookup(section(costs, "update_ms", algo), w.hidden, "update of " + algo, e);
-  if (w.seq_len > 1) per_update += (w.seq_len - 1) * lookup(section(costs, "window_step_ms", algo), w.hidden,
+  const Dims dims{w.obs_dim, w.act_dim, costs.value("dims", std::string("2/2"))};
+  double per_update = lookup(section(costs, "update_ms", algo), w.hidden, dims, "update of " + algo, e);
+  if (w.seq_len > 1) per_update += (w.seq_len - 1) * lookup(section(costs, "window_step_ms", algo), w.hidden, dims,
                                                              "window step of " + algo, e);
   const double ref_batch = costs.contains("batch") && costs.at("batch").contains(algo)
                                ? costs.at("batch").at(algo).get<double>()
@@ -140,7 +176,7 @@ CellEstimate estimate(const CellWork& w, const json& costs) {
   // One action per training and evaluation step (demonstrations act by script).
   if (!w.hidden.empty() && costs.contains("act_us"))
     e.act_s = (training_steps + double(w.horizon) * evaluations * w.eval_episodes) *
-              lookup(costs.at("act_us"), w.hidden, "acting", e) / 1e6;
+              lookup(costs.at("act_us"), w.hidden, dims, "acting", e) / 1e6;
 
   if (!w.generator.empty()) {
     const json& g = section(costs, "generator_ms", w.generator);
@@ -152,8 +188,8 @@ CellEstimate estimate(const CellWork& w, const json& costs) {
       cadence = v.value("train_every", cadence);
     }
     if (w.generator_train_every > 0) cadence = w.generator_train_every;
-    const double t = lookup(train, w.generator_hidden, "update of generator " + w.generator, e);
-    const double i = train.empty() ? 0.0 : lookup(imagine, w.generator_hidden, "imagination", e);
+    const double t = lookup(train, w.generator_hidden, dims, "update of generator " + w.generator, e);
+    const double i = train.empty() ? 0.0 : lookup(imagine, w.generator_hidden, dims, "imagination", e);
     e.generator_s = double(w.total_timesteps) * (t / std::max(1u, cadence) + i) / 1e3;
   }
   return e;

@@ -32,6 +32,8 @@ sweep::CellWork cell_work(const json& cell_config, const plugin::Registry& regis
   w.pretrain_updates = info.pretrain_updates;
   w.env = c.env.name;
   w.horizon = parts.env.spec().horizon;
+  w.obs_dim = parts.env.spec().obs_dim;
+  w.act_dim = parts.env.spec().act_dim;
   if (c.generator) {
     w.generator = c.generator->name;
     w.generator_hidden = widths(c.generator->config);

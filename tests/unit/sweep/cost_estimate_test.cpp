@@ -118,6 +118,51 @@ TEST_CASE("estimate: what the table lacks counts as 0 and is noted, and the buil
   CHECK(sweep::format_cpu_time(12) == "12 CPU s");
 }
 
+TEST_CASE("estimate: entries at the task's obs/act, the nearest one where the task's own is missing",
+          "[sweep][estimate]") {
+  const nlohmann::json costs = nlohmann::json::parse(R"({
+    "machine": "test", "dims": "2/2", "env_step_us": {"navigation": 0.1},
+    "update_ms": {"sac": {"64x64": 0.3, "64x64@42/7": 0.5}},
+    "act_us": {"64x64": 2},
+    "generator_ms": {"sig": {"64x64": {"train": 0.2, "imagine": 0.1}, "64x64@42/7": {"train": 0.4, "imagine": 0.05}}}
+  })");
+  sweep::CellWork w = sac_on_lift();
+  w.hidden = w.generator_hidden = {64, 64};
+  w.generator = "sig";
+  w.env = "navigation";
+  w.learning_starts = 0;
+  auto per_update_ms = [&](const sweep::CellEstimate& e) { return e.update_s * 1e3 / e.updates; };
+  SECTION("the task's dims unknown: the plain entries, as before") {
+    const sweep::CellEstimate e = sweep::estimate(w, costs);
+    CHECK(per_update_ms(e) == Approx(0.3));
+    CHECK(e.generator_s == Approx(10000 * (0.2 + 0.1) / 1e3));
+  }
+  SECTION("a task at the plain entries' dims") {
+    w.obs_dim = w.act_dim = 2;
+    const sweep::CellEstimate e = sweep::estimate(w, costs);
+    CHECK(per_update_ms(e) == Approx(0.3));
+    CHECK(e.notes.empty());
+  }
+  SECTION("Lift's 42/7: its own entries") {
+    w.obs_dim = 42;
+    w.act_dim = 7;
+    const sweep::CellEstimate e = sweep::estimate(w, costs);
+    CHECK(per_update_ms(e) == Approx(0.5));
+    CHECK(e.generator_s == Approx(10000 * (0.4 + 0.05) / 1e3));
+    CHECK(e.notes.size() == 1);  // acting has only the 2/2 figure
+    CHECK_THAT(e.notes.at(0), Catch::Contains("acting for obs/act 42/7 taken from the figure at 2/2"));
+  }
+  SECTION("Door's 46/7: the nearest, 42/7, and a note") {
+    w.obs_dim = 46;
+    w.act_dim = 7;
+    const sweep::CellEstimate e = sweep::estimate(w, costs);
+    CHECK(per_update_ms(e) == Approx(0.5));
+    bool noted = false;
+    for (const auto& n : e.notes) noted |= n.find("update of sac for obs/act 46/7 taken from the figure at 42/7") != std::string::npos;
+    CHECK(noted);
+  }
+}
+
 TEST_CASE("every cost table in experiments/costs loads and prices the tasks, algorithms and SIG it lists",
           "[sweep][estimate]") {
   int tables = 0;

@@ -3,7 +3,9 @@
 // its generator (siglab_sig_bench) and per action. The cost table is JSON (builtin_costs() holds the
 // figures measured for docs/performance.md; a file of the same form replaces it):
 //   {"machine": "...",
-//    "update_ms":   {"<algorithm>": {"<hidden widths, e.g. 256x256>": ms at "batch"}},
+//    "dims":        "obs/act" the plain entries were measured at (default "2/2"),
+//    "update_ms":   {"<algorithm>": {"<hidden widths, e.g. 256x256>": ms at "batch",
+//                                    "<widths>@<obs>/<act>, e.g. 64x64@42/7": ms at those dims}},
 //    "batch":       {"<algorithm>": the batch size those figures were measured at},
 //    "window_step_ms": {"<algorithm>": {"<hidden>": ms per window step beyond the first}},
 //    "env_step_us": {"<env>": us per step},
@@ -12,7 +14,9 @@
 //                                                  "train_every": the plugin's own cadence (default 1)}}}}
 // A generator's "train_every" in the table is the timesteps between its training calls when the cell's
 // config does not set it (SIG trains every timestep, MBPO every 250).
-// A width not in the table scales from the nearest listed one by the ratio of multiply-adds, a
+// Every table keyed by widths (update_ms, window_step_ms, act_us, generator_ms) may hold entries
+// at other dims ("@42/7"); a cell takes, at its widths, the entry nearest its task's obs + act. A
+// width not in the table scales from the nearest listed one by the ratio of multiply-adds, a
 // batch by its ratio to the table's. What it cannot know it assumes and says: an adaptive switch
 // is taken never to happen (an upper bound on env steps).
 #pragma once
@@ -32,6 +36,7 @@ struct CellWork {
   uint32_t batch_size = 256, seq_len = 1, pretrain_updates = 0;
   std::string env;
   uint32_t horizon = 0;               // env steps per episode at most
+  uint32_t obs_dim = 0, act_dim = 0;  // the task's; 0: unknown (the table's dims are taken)
   std::string generator;              // "" when none
   std::vector<int> generator_hidden;  // generator.config.hidden
   uint32_t generator_train_every = 0;  // generator.config.train_every; 0: not set (the table's cadence)
