@@ -72,7 +72,7 @@ double macs(const std::vector<int>& hidden) {
 // The cell's task dimensions (0 when unknown) and the dims the table's plain entries were measured at.
 struct Dims {
   uint32_t obs = 0, act = 0;
-  std::string table = "2/2";
+  std::string table;
 };
 
 // "obs/act", e.g. "42/7", of a task; and its obs + act from such a string (0 when malformed).
@@ -95,20 +95,20 @@ double lookup(const json& table, const std::vector<int>& hidden, const Dims& dim
   }
   const std::string key = widths_key(hidden);
   const std::string want_dims = dims.obs + dims.act > 0 ? dims_key(dims.obs, dims.act) : dims.table;
-  std::string nearest;
+  const uint32_t want_size = dims_size(want_dims);
+  std::string nearest, nearest_dims;
   uint32_t nearest_gap = UINT32_MAX;
   for (const auto& [k, v] : table.items()) {
     const size_t at = k.find('@');
     if (k.substr(0, at) != key) continue;
     const std::string k_dims = at == std::string::npos ? dims.table : k.substr(at + 1);
-    const uint32_t a = dims_size(k_dims), b = dims_size(want_dims);
-    const uint32_t gap = k_dims == want_dims ? 0 : (a > b ? a - b : b - a) + 1;
-    if (gap < nearest_gap) nearest = k, nearest_gap = gap;
+    const uint32_t size = dims_size(k_dims);
+    const uint32_t gap = k_dims == want_dims ? 0 : (size > want_size ? size - want_size : want_size - size) + 1;
+    if (gap < nearest_gap) nearest = k, nearest_dims = k_dims, nearest_gap = gap;
   }
   if (!nearest.empty()) {
     if (nearest_gap > 0 && !key.empty())  // without networks the dims change nothing
-      e.notes.push_back(what + " for obs/act " + want_dims + " taken from the figure at " +
-                        (nearest.find('@') == std::string::npos ? dims.table : nearest.substr(nearest.find('@') + 1)));
+      e.notes.push_back(what + " for obs/act " + want_dims + " taken from the figure at " + nearest_dims);
     return table.at(nearest).get<double>();
   }
   const double want = macs(hidden);

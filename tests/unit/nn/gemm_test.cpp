@@ -1,6 +1,6 @@
 // The layers' product kernel (siglab/nn/gemm.hpp; AVX-512 or AVX2, whichever the build targets)
-// against Eigen's products, for W X, G X^T and W^T G: every column tail (tiles of 12 or 6, then 4 and 1), reductions of 1 to
-// 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
+// against Eigen's products, for W X, G X^T and W^T G: every column tail (tiles of 12 or 6, then 4
+// and 1), reductions of 1 to 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
 // of its tile's, or a build with neither ISA) it must say so and leave the destination alone,
 // since the layers then fall back to Eigen on the same memory.
 #include <siglab/nn/gemm.hpp>
