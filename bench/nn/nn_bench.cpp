@@ -158,10 +158,12 @@ double fma_peak_gflops() {
 }
 
 void gemm_table() {
-  std::printf("\n## GEMM shapes of one 256-256 network layer at batch 256 (1 thread)\n");
+  std::printf("\n## GEMM shapes of one 256-256 network layer at batch 256 unless named (1 thread)\n");
   std::printf("%-34s %8s %8s %10s\n", "product (M x K x N)", "ld", "us", "GFLOP/s");
   struct Shape { const char* name; int m, k, n; int kind; };  // kind 0: W*X, 1: G*X^T, 2: W^T*G
   const Shape shapes[] = {{"hidden fwd  W(256x256) X", 256, 256, 256, 0},
+                          {"hidden fwd  W x (batch 1: acting)", 256, 256, 1, 0},
+                          {"hidden fwd  W X (batch 10)", 256, 256, 10, 0},
                           {"hidden dW   G X^T", 256, 256, 256, 1},
                           {"hidden dX   W^T G", 256, 256, 256, 2},
                           {"input fwd   W(256x4) X  (3/1)", 256, 4, 256, 0},

@@ -1,5 +1,6 @@
 #include <siglab/nn/gemm.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
@@ -84,31 +85,29 @@ inline float b_at(const float* b, long ldb, int kk, int j) {
   return kTransposed ? b[j + kk * ldb] : b[kk + j * ldb];
 }
 
-// C(kTileRows x kCols) (+)= A(kTileRows x k) B(k x kCols) at the given corners, then (where given)
-// + bias and ReLU on the registers before they are stored: the same operations, in the same order,
-// as a separate pass over C, without reading C back.
-template <int kCols, bool kTransposed>
+// C(kBlocks kTileRows x kCols) (+)= A(kBlocks kTileRows x k) B(k x kCols) at the given corners,
+// then (where given) + bias and ReLU on the registers before they are stored: the same operations,
+// in the same order, as a separate pass over C, without reading C back. Every element is one chain
+// of multiply-adds in k's order, whatever the tile's shape: a column gets the same bits in any tile.
+template <int kBlocks, int kCols, bool kTransposed>
 inline void tile(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int k, bool accumulate,
                  const Epilogue& epilogue) {
-  constexpr int h = Vec::kLanes;
-  typename Vec::type top[kCols], bottom[kCols];
-  for (int j = 0; j < kCols; ++j) {
-    top[j] = accumulate ? Vec::load(c + j * ldc) : Vec::zero();
-    bottom[j] = accumulate ? Vec::load(c + j * ldc + h) : Vec::zero();
-  }
+  constexpr int h = Vec::kLanes, kVecs = kBlocks * kTileRows / h;
+  typename Vec::type acc[kCols][kVecs];
+  for (int j = 0; j < kCols; ++j)
+    for (int v = 0; v < kVecs; ++v) acc[j][v] = accumulate ? Vec::load(c + j * ldc + v * h) : Vec::zero();
   for (int kk = 0; kk < k; ++kk) {
-    const typename Vec::type a0 = Vec::load(a + kk * lda), a1 = Vec::load(a + kk * lda + h);
+    typename Vec::type column[kVecs];
+    for (int v = 0; v < kVecs; ++v) column[v] = Vec::load(a + kk * lda + v * h);
     for (int j = 0; j < kCols; ++j) {
       const typename Vec::type bj = Vec::broadcast(b_at<kTransposed>(b, ldb, kk, j));
-      top[j] = Vec::fmadd(a0, bj, top[j]);
-      bottom[j] = Vec::fmadd(a1, bj, bottom[j]);
+      for (int v = 0; v < kVecs; ++v) acc[j][v] = Vec::fmadd(column[v], bj, acc[j][v]);
     }
   }
   if (epilogue.bias) {
-    const typename Vec::type b0 = Vec::load(epilogue.bias), b1 = Vec::load(epilogue.bias + h);
-    for (int j = 0; j < kCols; ++j) {
-      top[j] = Vec::add(top[j], b0);
-      bottom[j] = Vec::add(bottom[j], b1);
+    for (int v = 0; v < kVecs; ++v) {
+      const typename Vec::type bias = Vec::load(epilogue.bias + v * h);
+      for (int j = 0; j < kCols; ++j) acc[j][v] = Vec::add(acc[j][v], bias);
     }
   }
   if (epilogue.relu) {
@@ -116,16 +115,22 @@ inline void tile(const float* a, long lda, const float* b, long ldb, float* c, l
     // NaN passes on (as Eigen's cwiseMax(0) and std::max(x, 0) pass it), and the finite-loss
     // check downstream still sees it. max(x, 0) would turn it into 0.
     const typename Vec::type zero = Vec::zero();
-    for (int j = 0; j < kCols; ++j) {
-      top[j] = Vec::max(zero, top[j]);
-      bottom[j] = Vec::max(zero, bottom[j]);
-    }
+    for (int j = 0; j < kCols; ++j)
+      for (int v = 0; v < kVecs; ++v) acc[j][v] = Vec::max(zero, acc[j][v]);
   }
-  for (int j = 0; j < kCols; ++j) {
-    Vec::store(c + j * ldc, top[j]);
-    Vec::store(c + j * ldc + h, bottom[j]);
-  }
+  for (int j = 0; j < kCols; ++j)
+    for (int v = 0; v < kVecs; ++v) Vec::store(c + j * ldc + v * h, acc[j][v]);
 }
+
+// Where B's column j starts: B = X^T (NT) has it as X's row j.
+template <bool kTransposed>
+const float* column_of(const float* b, long ldb, int j) {
+  return kTransposed ? b + j : b + j * ldb;
+}
+
+// How many of B's first n columns the row blocks take in tiles of kWideCols and 4: the rest (n
+// mod 4 of them, all of a batch of one) go down the whole of C instead (whole_column).
+int tiled_columns(int n) { return n / Vec::kWideCols * Vec::kWideCols + n % Vec::kWideCols / 4 * 4; }
 
 // One row block of C: columns in tiles of kWideCols, then 4, then 1, over A's panel of kTileRows
 // rows (it stays in L1 while B's columns stream past it).
@@ -133,19 +138,47 @@ template <bool kTransposed>
 void row_block(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int k, int n, bool accumulate,
                const Epilogue& rows) {
   constexpr int wide = Vec::kWideCols;
-  const auto column = [&](int j) { return kTransposed ? b + j : b + j * ldb; };
   int j = 0;
-  for (; j + wide <= n; j += wide) tile<wide, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
-  for (; j + 4 <= n; j += 4) tile<4, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
-  for (; j < n; ++j) tile<1, kTransposed>(a, lda, column(j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+  for (; j + wide <= n; j += wide)
+    tile<1, wide, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+  for (; j + 4 <= n; j += 4)
+    tile<1, 4, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+  for (; j < n; ++j)
+    tile<1, 1, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+}
+
+// A single column through `blocks` (1..kBlocks) row blocks at once. A one-block tile of one column
+// has only two independent chains of multiply-adds, so it waits on the FMA's latency (4 cycles)
+// rather than on loading A; a tile of `blocks` blocks keeps 2 x blocks chains in flight.
+template <int kBlocks, bool kTransposed>
+void tall_column(int blocks, const float* a, long lda, const float* b, long ldb, float* c, int k, bool accumulate,
+                 const Epilogue& rows) {
+  if constexpr (kBlocks > 1) {
+    if (blocks < kBlocks) return tall_column<kBlocks - 1, kTransposed>(blocks, a, lda, b, ldb, c, k, accumulate, rows);
+  }
+  tile<kBlocks, 1, kTransposed>(a, lda, b, ldb, c, 0, k, accumulate, rows);
+}
+
+// Column c(:, 0) (m rows) of a product, in the tallest tiles the registers hold: 8 blocks (16 of
+// AVX-512's 32 registers), 4 with AVX2 (8 of 16).
+template <bool kTransposed>
+void whole_column(const float* a, long lda, const float* b, long ldb, float* c, int m, int k, bool accumulate,
+                  const Epilogue& epilogue) {
+  constexpr int tallest = Vec::kLanes == 16 ? 8 : 4;
+  for (int i = 0; i < m; i += tallest * kTileRows)
+    tall_column<tallest, kTransposed>(std::min(tallest, (m - i) / kTileRows), a + i, lda, b, ldb, c + i, k, accumulate,
+                                      Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
 }
 
 template <bool kTransposed>
 void product(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int m, int k, int n,
              bool accumulate, const Epilogue& epilogue = {}) {
+  const int tiled = tiled_columns(n);
   for (int i = 0; i < m; i += kTileRows)
-    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, n, accumulate,
+    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, tiled, accumulate,
                            Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
+  for (int j = tiled; j < n; ++j)
+    whole_column<kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, m, k, accumulate, epilogue);
 }
 
 #if defined(SIGLAB_GEMM_TN)

@@ -1,6 +1,6 @@
 // The layers' product kernel (siglab/nn/gemm.hpp; AVX-512 or AVX2, whichever the build targets)
-// against Eigen's products, for W X, G X^T and W^T G: every column tail (tiles of 12 or 6, then 4
-// and 1), reductions of 1 to 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
+// against Eigen's products, for W X, G X^T and W^T G: every column tail (tiles of 12 or 6, then 4,
+// then lone columns down the whole of C), reductions of 1 to 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
 // of its tile's, or a build with neither ISA) it must say so and leave the destination alone,
 // since the layers then fall back to Eigen on the same memory.
 #include <siglab/nn/gemm.hpp>
@@ -59,8 +59,9 @@ TEST_CASE("the kernel is built where the target has AVX-512, or AVX2 with FMA", 
 
 TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
   std::mt19937 rng(7);
-  // 128 and 160 rows: four and five row blocks of AVX-512 tiles (eight and ten of AVX2).
-  for (int m : {16, 32, 48, 64, 96, 128, 160})
+  // 128 and 160 rows: four and five row blocks of AVX-512 tiles (eight and ten of AVX2); 288: a
+  // lone column's tallest tile (8 blocks of AVX-512, 4 of AVX2) and what is left below it.
+  for (int m : {16, 32, 48, 64, 96, 128, 160, 288})
     for (int k : {1, 2, 7, 64, 300})
       for (int n : {1, 3, 4, 5, 11, 12, 13, 16, 17, 29, 256}) {
         for (bool accumulate : {false, true}) {
@@ -81,7 +82,7 @@ TEST_CASE("gemm_nn computes C = A B and C += A B like Eigen", "[nn][gemm]") {
 
 TEST_CASE("gemm_nt computes C = A X^T and C += A X^T like Eigen", "[nn][gemm]") {
   std::mt19937 rng(11);
-  for (int m : {16, 32, 64})
+  for (int m : {16, 32, 64, 288})
     for (int k : {1, 3, 256})
       for (int n : {1, 2, 4, 7, 12, 25, 64}) {
         for (bool accumulate : {false, true}) {
@@ -158,6 +159,48 @@ TEST_CASE("a column alone gets the bits it gets among four, bias and ReLU includ
       for (int i = 0; i < m; ++i) REQUIRE(one.cmap()(i, 0) == four.cmap()(i, j));  // bit for bit
     }
   }
+}
+
+TEST_CASE("the columns past the tiles of four get the bits a tile of four gives them, in W X and G X^T", "[nn][gemm]") {
+  // A batch's last n mod 4 columns (all of a batch of one) run down the whole of C in tiles of
+  // up to 8 row blocks; every element must still be the one chain of multiply-adds a tile of
+  // four computes, overwritten or accumulated. 288 rows: a tallest tile and one block more.
+  if (!kKernelBuilt) return;
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int m : {32, 64, 96, 160, 256, 288})
+    for (int n : {1, 2, 3, 5, 7})
+      for (bool accumulate : {false, true}) {
+        INFO("m " << m << " n " << n << " accumulate " << accumulate);
+        const int k = 70;
+        Strided a(m, k, 3, rng), b(k, 8, 2, rng), start(m, 8, 1, rng);
+        std::vector<float> bias(static_cast<std::size_t>(m));
+        for (float& x : bias) x = u(rng);
+        // The reference: columns 0-3 and 4-7 each in one tile of four.
+        Strided reference = start;
+        for (int j : {0, 4}) {
+          const nn::ConstMatMap four = nn::map_of(static_cast<const float*>(b.data.data()) + std::size_t(j) * b.ld, k, 4, b.ld);
+          nn::MatMap out = nn::map_of(reference.data.data() + std::size_t(j) * reference.ld, m, 4, reference.ld);
+          REQUIRE(nn::gemm_nn(a.cmap(), four, out, accumulate, accumulate ? nn::Epilogue{} : nn::Epilogue{bias.data(), true}));
+        }
+        Strided got = start;
+        const nn::ConstMatMap first_n = nn::map_of(static_cast<const float*>(b.data.data()), k, n, b.ld);
+        REQUIRE(nn::gemm_nn(a.cmap(), first_n, nn::map_of(got.data.data(), m, n, got.ld), accumulate,
+                            accumulate ? nn::Epilogue{} : nn::Epilogue{bias.data(), true}));
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < m; ++i) REQUIRE(got.cmap()(i, j) == reference.cmap()(i, j));  // bit for bit
+
+        // G X^T: X = B^T, stored (n x k) as a weight gradient's input is.
+        Strided x(8, k, 5, rng), reference_nt = start, got_nt = start;
+        for (int j : {0, 4}) {
+          const nn::ConstMatMap rows = nn::map_of(static_cast<const float*>(x.data.data()) + j, 4, k, x.ld);
+          REQUIRE(nn::gemm_nt(a.cmap(), rows, nn::map_of(reference_nt.data.data() + std::size_t(j) * reference_nt.ld, m, 4, reference_nt.ld), accumulate));
+        }
+        const nn::ConstMatMap first_rows = nn::map_of(static_cast<const float*>(x.data.data()), n, k, x.ld);
+        REQUIRE(nn::gemm_nt(a.cmap(), first_rows, nn::map_of(got_nt.data.data(), m, n, got_nt.ld), accumulate));
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < m; ++i) REQUIRE(got_nt.cmap()(i, j) == reference_nt.cmap()(i, j));
+      }
 }
 
 TEST_CASE("gemm_nn's ReLU passes a NaN on instead of clamping it to 0", "[nn][gemm]") {

@@ -4,10 +4,13 @@
 // strides: a layer's W is already laid out for the forward product, so nothing is packed there.
 // The kernel holds a tile of C in registers and runs the whole reduction over it: each step loads
 // two vectors of A's column and broadcasts a row of B. With AVX-512 the tile is 32 x 12 (24 of 32
-// registers), with AVX2 and FMA 16 x 6 (12 of 16). It handles outputs whose row count is a
-// multiple of the tile's rows (gemm_row_multiple(); every hidden width here); anything else, or a
-// build with neither ISA (SIGLAB_NATIVE=OFF), is left to Eigen: the functions then return false
-// and do nothing. For the input gradient A = W^T, whose columns are strided, so each row block of
+// registers), with AVX2 and FMA 16 x 6 (12 of 16). The last n mod 4 columns (all of a batch of one:
+// acting, imagination) go down the whole of C in tiles of up to 256 rows (64 with AVX2), whose 16
+// (8) independent chains of multiply-adds hide the FMA's latency that a 32-row tile of one column
+// waits on; every element is summed in the same order in any tile, so a column gets the same bits
+// alone as in a batch. It handles outputs whose row count is a multiple of the tile's rows
+// (gemm_row_multiple(); every hidden width here); anything else, or a build with neither ISA
+// (SIGLAB_NATIVE=OFF), is left to Eigen: the functions then return false and do nothing. For the input gradient A = W^T, whose columns are strided, so each row block of
 // it is first copied into a panel by 16 x 16 transposes in registers; that one runs with AVX-512
 // only (with AVX2 the transposes cost what the tiles gain: docs/performance.md).
 #pragma once
