@@ -32,11 +32,17 @@ int read_user_version(sqlite3* db, const std::string& path) {
 // A file with tables but no siglab schema version is somebody else's database: it is refused
 // before anything (WAL mode, -wal/-shm files) touches it. A read-only open also refuses an empty
 // file, since there is nothing of siglab's to read in it.
+// The version is read again with the tables, in one statement and so from one snapshot: read
+// apart, another process's migration could commit between the two reads, and its tables would
+// be seen beside the version 0 read before them (eight processes opening one new file at once).
 void refuse_foreign(sqlite3* db, const std::string& path, int version, OpenMode mode) {
   if (version != 0) return;
-  detail::Stmt n(db, path, "SELECT count(*) FROM sqlite_schema WHERE name NOT LIKE 'sqlite_%'");
+  detail::Stmt n(db, path,
+                 "SELECT (SELECT user_version FROM pragma_user_version), "
+                 "count(*) FROM sqlite_schema WHERE name NOT LIKE 'sqlite_%'");
   n.step();
-  if (n.column_int64(0) != 0) throw DbError(path + ": not a siglab database (it has tables but no siglab schema version)");
+  if (n.column_int64(0) != 0) return;  // siglab's schema, committed since `version` was read
+  if (n.column_int64(1) != 0) throw DbError(path + ": not a siglab database (it has tables but no siglab schema version)");
   if (mode == OpenMode::ReadOnly) throw DbError(path + ": not a siglab database (it is empty)");
 }
 

@@ -128,35 +128,41 @@ TEST_CASE("eight connections migrating one new file at once agree", "[db]") {
 }
 
 TEST_CASE("eight processes opening one new file at once all succeed", "[db]") {
+  // Five rounds, each on a new file: the race this guards (the version and the tables read from
+  // two snapshots, so a migration committed between them looked like a foreign database) lost
+  // about one round in nine before it was fixed.
   TempDir tmp;
-  const auto path = tmp.file("procs.db");
-  std::vector<pid_t> children;
-  for (int i = 0; i < 8; ++i) {
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      try {
-        auto db = Database::open(path);
-        RunWriter w(db, test::sample_info());
-        w.finish(RunStatus::Finished, "", 0);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        ::_exit(1);
+  for (int round = 0; round < 5; ++round) {
+    INFO("round " << round);
+    const auto path = tmp.file("procs" + std::to_string(round) + ".db");
+    std::vector<pid_t> children;
+    for (int i = 0; i < 8; ++i) {
+      const pid_t pid = ::fork();
+      REQUIRE(pid >= 0);
+      if (pid == 0) {
+        try {
+          auto db = Database::open(path);
+          RunWriter w(db, test::sample_info());
+          w.finish(RunStatus::Finished, "", 0);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "%s\n", e.what());
+          ::_exit(1);
+        }
+        ::_exit(0);
       }
-      ::_exit(0);
+      children.push_back(pid);
     }
-    children.push_back(pid);
+    int ok = 0;
+    for (pid_t pid : children) {
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      ok += WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    }
+    CHECK(ok == 8);
+    auto db = Database::open(path);
+    CHECK(test::integer(db, "SELECT count(*) FROM runs WHERE status = 'finished'") == 8);
+    CHECK(test::integer(db, "SELECT count(*) FROM experiments") == 1);
   }
-  int ok = 0;
-  for (pid_t pid : children) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ok += WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  }
-  CHECK(ok == 8);
-  auto db = Database::open(path);
-  CHECK(test::integer(db, "SELECT count(*) FROM runs WHERE status = 'finished'") == 8);
-  CHECK(test::integer(db, "SELECT count(*) FROM experiments") == 1);
 }
 
 TEST_CASE("a database written by a newer schema is refused and left alone", "[db]") {
