@@ -29,7 +29,7 @@ namespace {
 #if defined(__AVX512F__)
 struct Vec {
   using type = __m512;
-  static constexpr int kLanes = 16, kWideCols = 12;
+  static constexpr int kLanes = 16, kWideCols = 12, kTallBlocks = 8;
   static type load(const float* p) { return _mm512_loadu_ps(p); }
   static void store(float* p, type v) { _mm512_storeu_ps(p, v); }
   static type zero() { return _mm512_setzero_ps(); }
@@ -67,7 +67,7 @@ struct Vec {
 #else
 struct Vec {
   using type = __m256;
-  static constexpr int kLanes = 8, kWideCols = 6;
+  static constexpr int kLanes = 8, kWideCols = 6, kTallBlocks = 4;
   static type load(const float* p) { return _mm256_loadu_ps(p); }
   static void store(float* p, type v) { _mm256_storeu_ps(p, v); }
   static type zero() { return _mm256_setzero_ps(); }
@@ -122,6 +122,9 @@ inline void tile(const float* a, long lda, const float* b, long ldb, float* c, l
     for (int v = 0; v < kVecs; ++v) Vec::store(c + j * ldc + v * h, acc[j][v]);
 }
 
+// The epilogue of the rows from row i on: its bias moved down by i.
+Epilogue from_row(const Epilogue& e, int i) { return Epilogue{e.bias ? e.bias + i : nullptr, e.relu}; }
+
 // Where B's column j starts: B = X^T (NT) has it as X's row j.
 template <bool kTransposed>
 const float* column_of(const float* b, long ldb, int j) {
@@ -159,15 +162,15 @@ void tall_column(int blocks, const float* a, long lda, const float* b, long ldb,
   tile<kBlocks, 1, kTransposed>(a, lda, b, ldb, c, 0, k, accumulate, rows);
 }
 
-// Column c(:, 0) (m rows) of a product, in the tallest tiles the registers hold: 8 blocks (16 of
-// AVX-512's 32 registers), 4 with AVX2 (8 of 16).
+// Column c(:, 0) (m rows) of a product, in the tallest tiles the registers hold (Vec::kTallBlocks:
+// 16 of AVX-512's 32 registers, 8 of AVX2's 16).
 template <bool kTransposed>
 void whole_column(const float* a, long lda, const float* b, long ldb, float* c, int m, int k, bool accumulate,
                   const Epilogue& epilogue) {
-  constexpr int tallest = Vec::kLanes == 16 ? 8 : 4;
+  constexpr int tallest = Vec::kTallBlocks;
   for (int i = 0; i < m; i += tallest * kTileRows)
     tall_column<tallest, kTransposed>(std::min(tallest, (m - i) / kTileRows), a + i, lda, b, ldb, c + i, k, accumulate,
-                                      Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
+                                      from_row(epilogue, i));
 }
 
 template <bool kTransposed>
@@ -175,8 +178,7 @@ void product(const float* a, long lda, const float* b, long ldb, float* c, long 
              bool accumulate, const Epilogue& epilogue = {}) {
   const int tiled = tiled_columns(n);
   for (int i = 0; i < m; i += kTileRows)
-    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, tiled, accumulate,
-                           Epilogue{epilogue.bias ? epilogue.bias + i : nullptr, epilogue.relu});
+    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, tiled, accumulate, from_row(epilogue, i));
   for (int j = tiled; j < n; ++j)
     whole_column<kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, m, k, accumulate, epilogue);
 }
