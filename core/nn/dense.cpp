@@ -36,8 +36,8 @@ void Dense::affine(const float* params, ConstMatMap x, MatMap y) const {
   y.colwise() += bias(params);
 }
 
-void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
-                     MatMap* dx) const {
+void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode, MatMap* dx,
+                     const ConstMatMap* relu_gate) const {
   if (mode == GradMode::overwrite) {
     if (!gemm_nt(g, x, weight(grads), false)) weight(grads).noalias() = g * x.transpose();
     bias(grads) = g.rowwise().sum();
@@ -45,7 +45,11 @@ void Dense::backward(const float* params, ConstMatMap x, ConstMatMap g, float* g
     if (!gemm_nt(g, x, weight(grads), true)) weight(grads).noalias() += g * x.transpose();
     bias(grads) += g.rowwise().sum();
   }
-  if (dx && !gemm_tn(weight(params), g, *dx)) dx->noalias() = weight(params).transpose() * g;
+  if (!dx) return;
+  const Epilogue gate = relu_gate ? Epilogue{nullptr, false, relu_gate->data(), relu_gate->outerStride()} : Epilogue{};
+  if (gemm_tn(weight(params), g, *dx, gate)) return;
+  dx->noalias() = weight(params).transpose() * g;
+  if (relu_gate) times_derivative(*dx, *relu_gate, Activation::relu);
 }
 
 }  // namespace siglab::nn

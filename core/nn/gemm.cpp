@@ -37,6 +37,8 @@ struct Vec {
   static type fmadd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
   static type add(type a, type b) { return _mm512_add_ps(a, b); }
   static type max(type a, type b) { return _mm512_max_ps(a, b); }
+  // x where gate > 0, else +0 (a NaN gate gives 0): what times_derivative's ReLU select gives.
+  static type where_positive(type gate, type x) { return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(gate, zero(), _CMP_GT_OQ), x); }
   // dst[j ldd + i] = src[i lds + j] for a 16 x 16 block: pairs interleaved within 128-bit lanes,
   // then quadruples, then the lanes themselves exchanged in two steps.
   static void transpose(const float* src, long lds, float* dst, long ldd) {
@@ -75,6 +77,7 @@ struct Vec {
   static type fmadd(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
   static type add(type a, type b) { return _mm256_add_ps(a, b); }
   static type max(type a, type b) { return _mm256_max_ps(a, b); }
+  static type where_positive(type gate, type x) { return _mm256_and_ps(x, _mm256_cmp_ps(gate, zero(), _CMP_GT_OQ)); }
 };
 #endif
 constexpr int kTileRows = 2 * Vec::kLanes;  // two vectors of A's column per reduction step
@@ -118,12 +121,19 @@ inline void tile(const float* a, long lda, const float* b, long ldb, float* c, l
     for (int j = 0; j < kCols; ++j)
       for (int v = 0; v < kVecs; ++v) acc[j][v] = Vec::max(zero, acc[j][v]);
   }
+  if (epilogue.gate) {
+    for (int j = 0; j < kCols; ++j)
+      for (int v = 0; v < kVecs; ++v)
+        acc[j][v] = Vec::where_positive(Vec::load(epilogue.gate + j * epilogue.gate_ld + v * h), acc[j][v]);
+  }
   for (int j = 0; j < kCols; ++j)
     for (int v = 0; v < kVecs; ++v) Vec::store(c + j * ldc + v * h, acc[j][v]);
 }
 
-// The epilogue of the rows from row i on: its bias moved down by i.
-Epilogue from_row(const Epilogue& e, int i) { return Epilogue{e.bias ? e.bias + i : nullptr, e.relu}; }
+// The epilogue of the tile whose corner is C(i, j): its bias moved down by i, its gate to (i, j).
+Epilogue at(const Epilogue& e, int i, int j) {
+  return Epilogue{e.bias ? e.bias + i : nullptr, e.relu, e.gate ? e.gate + i + j * e.gate_ld : nullptr, e.gate_ld};
+}
 
 // Where B's column j starts: B = X^T (NT) has it as X's row j.
 template <bool kTransposed>
@@ -143,11 +153,14 @@ void row_block(const float* a, long lda, const float* b, long ldb, float* c, lon
   constexpr int wide = Vec::kWideCols;
   int j = 0;
   for (; j + wide <= n; j += wide)
-    tile<1, wide, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+    tile<1, wide, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate,
+                               at(rows, 0, j));
   for (; j + 4 <= n; j += 4)
-    tile<1, 4, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+    tile<1, 4, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate,
+                            at(rows, 0, j));
   for (; j < n; ++j)
-    tile<1, 1, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate, rows);
+    tile<1, 1, kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, ldc, k, accumulate,
+                            at(rows, 0, j));
 }
 
 // A single column through `blocks` (1..kBlocks) row blocks at once. A one-block tile of one column
@@ -170,7 +183,7 @@ void whole_column(const float* a, long lda, const float* b, long ldb, float* c, 
   constexpr int tallest = Vec::kTallBlocks;
   for (int i = 0; i < m; i += tallest * kTileRows)
     tall_column<tallest, kTransposed>(std::min(tallest, (m - i) / kTileRows), a + i, lda, b, ldb, c + i, k, accumulate,
-                                      from_row(epilogue, i));
+                                      at(epilogue, i, 0));
 }
 
 template <bool kTransposed>
@@ -178,9 +191,10 @@ void product(const float* a, long lda, const float* b, long ldb, float* c, long 
              bool accumulate, const Epilogue& epilogue = {}) {
   const int tiled = tiled_columns(n);
   for (int i = 0; i < m; i += kTileRows)
-    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, tiled, accumulate, from_row(epilogue, i));
+    row_block<kTransposed>(a + i, lda, b, ldb, c + i, ldc, k, tiled, accumulate, at(epilogue, i, 0));
   for (int j = tiled; j < n; ++j)
-    whole_column<kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, m, k, accumulate, epilogue);
+    whole_column<kTransposed>(a, lda, column_of<kTransposed>(b, ldb, j), ldb, c + j * ldc, m, k, accumulate,
+                              at(epilogue, 0, j));
 }
 
 #if defined(SIGLAB_GEMM_TN)
@@ -188,12 +202,14 @@ void product(const float* a, long lda, const float* b, long ldb, float* c, long 
 // block's kTileRows columns of A are first copied into a panel laid out as a forward product's A
 // (panel[kk * kTileRows + r] = A(kk, i + r)). The copy is 1/n of the block's multiply-adds; the
 // buffer is per thread and only grows, so a warm update allocates nothing.
-void product_tn(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int m, int k, int n) {
+void product_tn(const float* a, long lda, const float* b, long ldb, float* c, long ldc, int m, int k, int n,
+                const Epilogue& epilogue) {
   thread_local std::vector<float> panel;
   if (panel.size() < static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(k))
     panel.resize(static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(k));
   constexpr int h = Vec::kLanes;
   const int whole = k / h * h;  // the depth that whole h x h blocks cover; the rest one by one
+  const Epilogue gate_only{nullptr, false, epilogue.gate, epilogue.gate_ld};
   for (int i = 0; i < m; i += kTileRows) {
     for (int r = 0; r < kTileRows; r += h)
       for (int kk = 0; kk < whole; kk += h)
@@ -202,7 +218,7 @@ void product_tn(const float* a, long lda, const float* b, long ldb, float* c, lo
       const float* column = a + (i + r) * lda;
       for (int kk = whole; kk < k; ++kk) panel[static_cast<std::size_t>(kk) * kTileRows + r] = column[kk];
     }
-    row_block<false>(panel.data(), kTileRows, b, ldb, c + i, ldc, k, n, false, Epilogue{});
+    row_block<false>(panel.data(), kTileRows, b, ldb, c + i, ldc, k, n, false, at(gate_only, i, 0));
   }
 }
 #endif
@@ -245,14 +261,14 @@ bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate) {
 #endif
 }
 
-bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c) {
+bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c, const Epilogue& epilogue) {
 #if defined(SIGLAB_GEMM_TN)
   if (c.rows() % kTileRows != 0 || a.cols() != c.rows() || a.rows() != b.rows() || b.cols() != c.cols()) return false;
   product_tn(a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(),
-             static_cast<int>(c.rows()), static_cast<int>(a.rows()), static_cast<int>(c.cols()));
+             static_cast<int>(c.rows()), static_cast<int>(a.rows()), static_cast<int>(c.cols()), epilogue);
   return true;
 #else
-  (void)a, (void)b, (void)c;
+  (void)a, (void)b, (void)c, (void)epilogue;
   return false;
 #endif
 }

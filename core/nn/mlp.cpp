@@ -88,15 +88,22 @@ void Mlp::backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx) 
   if (dx && (dx->rows() != spec_.in || dx->cols() != ws.n))
     throw std::invalid_argument("Mlp::backward: dx has the wrong shape");
   const ConstMatMap x = map_of(ws.x, spec_.in, ws.n, ws.x_ld);
-  ws.grad[last].map() = dy;
-  derivative(ws, last);
+  // An identity output layer's gradient is dy itself: no copy.
+  const bool dy_as_is = layers_[last].act == Activation::identity;
+  if (!dy_as_is) {
+    ws.grad[last].map() = dy;
+    derivative(ws, last);
+  }
   for (std::size_t l = last + 1; l-- > 0;) {
     const ConstMatMap input = l == 0 ? x : ws.out[l - 1].cmap();
-    const ConstMatMap g = ws.grad[l].cmap();
+    const ConstMatMap g = l == last && dy_as_is ? dy : ws.grad[l].cmap();
     if (l > 0) {
+      // A ReLU before this layer: its derivative goes into the input-gradient product.
       MatMap prev_grad = ws.grad[l - 1].map();
-      layers_[l].backward(params_.data(), input, g, grads_.data(), mode, &prev_grad);
-      derivative(ws, l - 1);
+      const ConstMatMap prev_out = ws.out[l - 1].cmap();
+      const bool relu_before = layers_[l - 1].act == Activation::relu;
+      layers_[l].backward(params_.data(), input, g, grads_.data(), mode, &prev_grad, relu_before ? &prev_out : nullptr);
+      if (!relu_before) derivative(ws, l - 1);
     } else {
       layers_[l].backward(params_.data(), input, g, grads_.data(), mode, dx);
     }

@@ -15,8 +15,9 @@ TwinCritic::TwinCritic(int obs_dim, int act_dim, const std::vector<int>& hidden,
 }
 
 ConstMatMap TwinCritic::target_min(ConstMatMap obs, ConstMatMap act) {
-  const ConstMatMap q1 = targets_[0].forward(target_ws_[0], obs, act);
-  const ConstMatMap q2 = targets_[1].forward(target_ws_[1], obs, act);
+  critics_[0].concatenate(obs, act, input_);
+  const ConstMatMap q1 = targets_[0].forward_input(target_ws_[0], input_.cmap());
+  const ConstMatMap q2 = targets_[1].forward_input(target_ws_[1], input_.cmap());
   value_.resize(1, static_cast<int>(obs.cols()));
   value_.map() = q1.cwiseMin(q2);
   return value_.cmap();
@@ -26,8 +27,9 @@ TwinCritic::Loss TwinCritic::mse(ConstMatMap obs, ConstMatMap act, ConstMatMap y
   const int n = static_cast<int>(obs.cols());
   dq_.resize(1, n);
   double loss = 0.0, q_sum = 0.0;
+  critics_[0].concatenate(obs, act, input_);
   for (int i = 0; i < 2; ++i) {
-    const ConstMatMap q = critics_[i].forward(ws_[i], obs, act);
+    const ConstMatMap q = critics_[i].forward_input(ws_[i], input_.cmap());
     MatMap dq = dq_.map();
     dq = q - y;
     loss += static_cast<double>(dq.squaredNorm()) / n;
@@ -51,14 +53,15 @@ ConstMatMap TwinCritic::action_grad(ConstMatMap obs, ConstMatMap act, float weig
   const int n = static_cast<int>(obs.cols());
   d_action_.resize(critics_[0].act_dim(), n);
   dq_.resize(1, n);
-  const ConstMatMap q1 = critics_[0].forward(ws_[0], obs, act);
+  critics_[0].concatenate(obs, act, input_);
+  const ConstMatMap q1 = critics_[0].forward_input(ws_[0], input_.cmap());
   if (reduce == Reduce::first) {
     if (q_sum) *q_sum = static_cast<double>(q1.cast<double>().sum());
     dq_.map().setConstant(weight);
     d_action_.map() = critics_[0].backward_action(ws_[0], dq_.cmap());
     return d_action_.cmap();
   }
-  const ConstMatMap q2 = critics_[1].forward(ws_[1], obs, act);
+  const ConstMatMap q2 = critics_[1].forward_input(ws_[1], input_.cmap());
   if (q_sum) *q_sum = static_cast<double>(q1.cwiseMin(q2).cast<double>().sum());
   // dL/dq_i = weight where Q_i is the minimum (Q_1 on ties), 0 elsewhere.
   const auto q1_min = (q1.array() <= q2.array()).cast<float>();

@@ -3,6 +3,7 @@
 // then lone columns down the whole of C), reductions of 1 to 300, strided operands, overwrite and accumulate. Where the kernel declines (rows not a multiple
 // of its tile's, or a build with neither ISA) it must say so and leave the destination alone,
 // since the layers then fall back to Eigen on the same memory.
+#include <siglab/nn/activation.hpp>
 #include <siglab/nn/gemm.hpp>
 
 #include <catch2/catch.hpp>
@@ -201,6 +202,36 @@ TEST_CASE("the columns past the tiles of four get the bits a tile of four gives 
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < m; ++i) REQUIRE(got_nt.cmap()(i, j) == reference_nt.cmap()(i, j));
       }
+}
+
+TEST_CASE("gemm_tn's gate applies ReLU's derivative exactly as times_derivative would", "[nn][gemm]") {
+  // The input gradient of a layer after a ReLU: dX = W^T G, then zeroed where the ReLU's output is
+  // not > 0 (zero, negative, or NaN), in the product's epilogue instead of a second pass.
+  std::mt19937 rng(23);
+  for (int m : {32, 64, 96})
+    for (int n : {1, 3, 12, 13, 256}) {
+      INFO("m " << m << " n " << n);
+      const int k = 40;
+      Strided a(k, m, 3, rng), b(k, n, 5, rng), gate(m, n, 9, rng), c(m, n, 7, rng), plain(m, n, 7, rng);
+      for (std::size_t i = 0; i < gate.data.size(); ++i) {
+        if (i % 5 == 0) gate.data[i] = 0.0f;  // ReLU's zeros; about half the rest are negative
+        if (i % 17 == 3) gate.data[i] = std::numeric_limits<float>::quiet_NaN();
+      }
+      const nn::Epilogue gated{nullptr, false, gate.data.data(), gate.ld};
+      REQUIRE(nn::gemm_tn(a.cmap(), b.cmap(), c.map(), gated) == tn_takes(m));
+      if (!tn_takes(m)) continue;
+      REQUIRE(nn::gemm_tn(a.cmap(), b.cmap(), plain.map()));
+      nn::times_derivative(plain.map(), gate.cmap(), nn::Activation::relu);
+      int zeros = 0;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < m; ++i) {
+          REQUIRE(std::signbit(c.cmap()(i, j)) == std::signbit(plain.cmap()(i, j)));
+          REQUIRE(c.cmap()(i, j) == plain.cmap()(i, j));  // bit for bit
+          zeros += c.cmap()(i, j) == 0.0f;
+        }
+      CHECK(zeros > 0);
+      CHECK(zeros < m * n);
+    }
 }
 
 TEST_CASE("gemm_nn's ReLU passes a NaN on instead of clamping it to 0", "[nn][gemm]") {

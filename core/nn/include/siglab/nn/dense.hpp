@@ -39,9 +39,11 @@ struct Dense {
   // y (out x n) = W x + b, the pre-activation.
   void affine(const float* params, ConstMatMap x, MatMap y) const;
   // g (out x n) is dL/d(pre-activation) (the caller already applied act'). Writes or adds dW, db
-  // into grads per `mode`, and dx = W^T g when dx is given.
-  void backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode,
-                MatMap* dx) const;
+  // into grads per `mode`, and dx = W^T g when dx is given. With relu_gate (the previous layer's
+  // ReLU output, dx's shape), dx is also multiplied by that ReLU's derivative, as
+  // times_derivative would, inside the product where the kernel takes it.
+  void backward(const float* params, ConstMatMap x, ConstMatMap g, float* grads, GradMode mode, MatMap* dx,
+                const ConstMatMap* relu_gate = nullptr) const;
 };
 
 }  // namespace siglab::nn

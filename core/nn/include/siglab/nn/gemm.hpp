@@ -19,11 +19,15 @@
 
 namespace siglab::nn {
 
-// What the forward product does to its tile before storing it: add a bias (m floats, one per
-// row; none when null), then ReLU. A layer's bias pass then costs no second sweep over C.
+// What a product does to its tile before storing it: add a bias (m floats, one per row; none when
+// null), then ReLU (the forward product); or keep C only where `gate` (a matrix of C's shape, with
+// its own leading dimension) is > 0 and write 0 elsewhere: ReLU's derivative through the layer's
+// output, applied to the input gradient. Either way C costs no second sweep.
 struct Epilogue {
   const float* bias = nullptr;
   bool relu = false;
+  const float* gate = nullptr;
+  long gate_ld = 0;
 };
 
 // The row count the kernel takes a multiple of in this build: 32 (AVX-512), 16 (AVX2 and FMA),
@@ -36,8 +40,9 @@ bool gemm_nn(ConstMatMap a, ConstMatMap b, MatMap c, bool accumulate, const Epil
 bool gemm_nt(ConstMatMap a, ConstMatMap x, MatMap c, bool accumulate);
 // The row count gemm_tn takes a multiple of: 32 with AVX-512, else 0 (Eigen computes W^T G).
 int gemm_tn_row_multiple();
-// c = a^T b: a (k x m), b (k x n), c (m x n); the input gradient dX = W^T G. a's columns are
-// copied into the kernel's row panels first (A^T's rows are strided the other way).
-bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c);
+// c = a^T b, then the epilogue (its gate; a bias is not applied): a (k x m), b (k x n), c (m x n);
+// the input gradient dX = W^T G. a's columns are copied into the kernel's row panels first (A^T's
+// rows are strided the other way).
+bool gemm_tn(ConstMatMap a, ConstMatMap b, MatMap c, const Epilogue& epilogue = {});
 
 }  // namespace siglab::nn

@@ -26,6 +26,11 @@ class QFunction {
 
   // q (1 x n) for obs (obs_dim x n) and act (act_dim x n).
   ConstMatMap forward(QWorkspace& ws, ConstMatMap obs, ConstMatMap act) const;
+  // The same from an input already concatenated (concatenate()): two critics fed one batch share
+  // one copy. `input` must stay unchanged until ws's backward.
+  ConstMatMap forward_input(QWorkspace& ws, ConstMatMap input) const;
+  // input <- [obs; act] ((obs_dim + act_dim) x n).
+  void concatenate(ConstMatMap obs, ConstMatMap act, Tensor& input) const;
   // Parameter gradients of L given dq = dL/dq (1 x n) of ws's last forward.
   void backward_params(QWorkspace& ws, ConstMatMap dq, GradMode mode);
   // dL/d(act) (act_dim x n) only: no parameter gradients (the actor step must not touch them).

@@ -63,6 +63,7 @@ class TwinCritic {
   std::array<QFunction, 2> critics_, targets_;
   std::array<Adam, 2> opts_;
   std::array<QWorkspace, 2> ws_, target_ws_;
+  Tensor input_;  // [obs; act] of the last call, shared by both critics (their backward reads it)
   Tensor value_, dq_, d_action_;
 };
 
