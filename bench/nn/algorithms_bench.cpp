@@ -10,6 +10,8 @@
 #include "cql.hpp"
 #include "gqe.hpp"
 #include "oefd.hpp"
+#include "per_call.hpp"
+
 #include <siglab/rl/replay_buffer.hpp>
 
 #include <siglab/sdk/random.hpp>
@@ -29,24 +31,9 @@ std::string only;  // run only this algorithm's rows (empty: all)
 int only_width = 0;  // run only this hidden width (0: both)
 bool wanted(const char* algo) { return only.empty() || only == algo; }
 
-double thread_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 double seconds_per_call(const std::function<void()>& f, double min_s) {
   if (quick) min_s /= 8;
-  f();  // warm-up: workspaces sized
-  int calls = 0;
-  const double t0 = thread_seconds();
-  double t = t0;
-  while (t - t0 < min_s) {
-    f();
-    ++calls;
-    t = thread_seconds();
-  }
-  return (t - t0) / calls;
+  return bench::seconds_per_call(f, min_s, CLOCK_THREAD_CPUTIME_ID, 1);  // one warm call: workspaces sized
 }
 
 // n samples of seq_len steps, every step valid.
@@ -112,7 +99,7 @@ struct BufferWindows {
 };
 
 void row(const char* algo, const std::string& what, int od, int ad, double s) {
-  std::printf("%-5s %-38s %2d/%-3d %10.3f %10.1f\n", algo, what.c_str(), od, ad, s * 1e3, 1.0 / s);
+  std::printf("%-5s %-38s %2d/%-3d %10.4f %10.1f\n", algo, what.c_str(), od, ad, s * 1e3, 1.0 / s);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <siglab/nn/param_ops.hpp>
 #include "sac.hpp"
 #include "td3.hpp"
+#include "per_call.hpp"
 
 #include <Eigen/Core>
 
@@ -47,17 +48,8 @@ double now_s() {
 
 // Warm calls first, then the mean seconds per call over at least min_s.
 double seconds_per_call(const std::function<void()>& f, double min_s = 0.4) {
-  for (int i = 0; i < 5; ++i) f();
   if (quick) min_s /= 8;
-  long reps = 0;
-  const double t0 = now_s();
-  double elapsed = 0;
-  do {
-    f();
-    ++reps;
-    elapsed = now_s() - t0;
-  } while (elapsed < min_s);
-  return elapsed / static_cast<double>(reps);
+  return bench::seconds_per_call(f, min_s, use_wall ? CLOCK_MONOTONIC : CLOCK_THREAD_CPUTIME_ID, 5);
 }
 
 double load_average() {
