@@ -2,6 +2,7 @@
 
 #include <siglab/nn/init.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace siglab::nn {
@@ -74,6 +75,25 @@ ConstMatMap Mlp::forward(MlpWorkspace& ws, ConstMatMap x) const {
     }
   }
   return static_cast<const Tensor&>(ws.out.back()).map();
+}
+
+void Mlp::select_columns(const MlpWorkspace& ws, std::span<const int> columns, Tensor& input,
+                         MlpWorkspace& picked) const {
+  const int k = static_cast<int>(columns.size());
+  auto copy_columns = [&](const float* from, int from_ld, int rows, Tensor& to) {
+    to.resize(rows, k);
+    for (int c = 0; c < k; ++c)
+      std::copy_n(from + std::size_t(columns[std::size_t(c)]) * std::size_t(from_ld), rows,
+                  to.data() + std::size_t(c) * std::size_t(to.ld()));
+  };
+  prepare(picked, k);
+  copy_columns(ws.x, ws.x_ld, spec_.in, input);
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    copy_columns(ws.out[l].data(), ws.out[l].ld(), layers_[l].out, picked.out[l]);
+    if (needs_pre_activation(layers_[l].act)) copy_columns(ws.pre[l].data(), ws.pre[l].ld(), layers_[l].out, picked.pre[l]);
+  }
+  picked.x = input.data();
+  picked.x_ld = input.ld();
 }
 
 void Mlp::derivative(MlpWorkspace& ws, std::size_t l) const {

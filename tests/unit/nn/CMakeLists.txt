@@ -1,7 +1,7 @@
 # Unit tests of core/nn, siglab/rl/targets.hpp and the SAC/TD3 cores (linked as static libraries).
 siglab_add_test(siglab_nn_test
   SOURCES mlp_test.cpp tanh_gaussian_test.cpp adam_test.cpp param_ops_test.cpp checkpoint_test.cpp
-          q_function_test.cpp gemm_test.cpp
+          q_function_test.cpp twin_critic_test.cpp gemm_test.cpp
   LINK siglab_nn
   LABELS unit)
 

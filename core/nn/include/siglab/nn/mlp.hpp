@@ -55,6 +55,12 @@ class Mlp {
   // dy (out x n): dL/d(output) of ws's last forward. Writes or adds parameter gradients per mode
   // and, when dx is given, the (in x n) input gradient. ws's gradient buffers are overwritten.
   void backward(MlpWorkspace& ws, ConstMatMap dy, GradMode mode, MatMap* dx);
+  // picked <- the given columns of ws's last forward, its input copied into `input` (which must
+  // then stay unchanged until picked's backward), so that a backward can run on those columns
+  // alone. The products treat columns apart, so each column's gradients get the same bits.
+  void select_columns(const MlpWorkspace& ws, std::span<const int> columns, Tensor& input, MlpWorkspace& picked) const;
+  // Sizes ws's buffers for n columns, so that later uses of up to n columns allocate nothing.
+  void reserve(MlpWorkspace& ws, int n) const { prepare(ws, n); }
 
   // The flat vectors, for optimisers, target updates, clipping and save/load.
   std::span<float> params() { return params_; }

@@ -60,10 +60,19 @@ class TwinCritic {
   void load_optimisers(ByteReader& r);
 
  private:
+  // action_grad's Reduce::min: both critics over the whole batch, or each over its own columns.
+  void min_grad_whole_batch(ConstMatMap q1, ConstMatMap q2, float weight);
+  void min_grad_own_columns(ConstMatMap q1, ConstMatMap q2, float weight);
+
   std::array<QFunction, 2> critics_, targets_;
   std::array<Adam, 2> opts_;
   std::array<QWorkspace, 2> ws_, target_ws_;
   Tensor input_;  // [obs; act] of the last call, shared by both critics (their backward reads it)
+  // action_grad's columns where critic i is the minimum, and their copies for its backward.
+  std::array<std::vector<int>, 2> picked_;
+  std::array<Tensor, 2> picked_input_;
+  std::array<QWorkspace, 2> picked_ws_;
+  int picked_capacity_ = 0;  // the columns those are sized for
   Tensor value_, dq_, d_action_;
 };
 
