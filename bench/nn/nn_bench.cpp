@@ -260,27 +260,28 @@ void algorithm_table(const std::vector<int>& threads) {
 void sac_phases() {
   std::printf("\n## Where one SAC update goes (obs/act 3/1 and 42/7, hidden 256-256 and 64-64, 1 thread)\n");
   Eigen::setNbThreads(1);
-  for (const int width : {256, 64})
-  for (const auto& d : {std::array<int, 2>{3, 1}, std::array<int, 2>{42, 7}}) {
-    Batch b(256, d[0], d[1]);
-    algorithms::SacConfig config = algorithms::SacConfig::defaults();
-    config.hidden = {width, width};
-    algorithms::Sac sac(config, d[0], d[1], 1);
-    sac.compute_target(b.view);
-    const double t_target = seconds_per_call([&] { sac.compute_target(b.view); }, 0.3);
-    const double t_critic = seconds_per_call([&] { sac.critic_loss(b.view); }, 0.3);
-    const double t_actor = seconds_per_call([&] { sac.actor_loss(b.view); }, 0.3);
-    nn::Adam a1(sac.critic(0).net().params().size(), {});
-    const double t_adam = seconds_per_call([&] { a1.step(sac.critic(0).net().params(), sac.critic(0).net().grads()); }, 0.3);
-    const double t_soft = seconds_per_call([&] {
-      nn::soft_update(sac.target_critic(0).net().params(), sac.critic(0).net().params(), 0.005f);
-    }, 0.3);
-    int64_t t = 0;
-    const double t_all = seconds_per_call([&] { sac.update(b.view, nullptr, t++); }, 0.5);
-    std::printf("%d-%d, obs/act %d/%d: target %.3f ms, critic fwd+bwd %.3f ms, actor fwd+bwd %.3f ms, "
-                "3 x Adam %.3f ms, 2 x soft update %.3f ms; sum %.3f ms, whole update %.3f ms\n",
-                width, width, d[0], d[1], t_target * 1e3, t_critic * 1e3, t_actor * 1e3, 3 * t_adam * 1e3, 2 * t_soft * 1e3,
-                (t_target + t_critic + t_actor + 3 * t_adam + 2 * t_soft) * 1e3, t_all * 1e3);
+  for (const int width : {256, 64}) {
+    for (const auto& d : {std::array<int, 2>{3, 1}, std::array<int, 2>{42, 7}}) {
+      Batch b(256, d[0], d[1]);
+      algorithms::SacConfig config = algorithms::SacConfig::defaults();
+      config.hidden = {width, width};
+      algorithms::Sac sac(config, d[0], d[1], 1);
+      sac.compute_target(b.view);
+      const double t_target = seconds_per_call([&] { sac.compute_target(b.view); }, 0.3);
+      const double t_critic = seconds_per_call([&] { sac.critic_loss(b.view); }, 0.3);
+      const double t_actor = seconds_per_call([&] { sac.actor_loss(b.view); }, 0.3);
+      nn::Adam a1(sac.critic(0).net().params().size(), {});
+      const double t_adam = seconds_per_call([&] { a1.step(sac.critic(0).net().params(), sac.critic(0).net().grads()); }, 0.3);
+      const double t_soft = seconds_per_call([&] {
+        nn::soft_update(sac.target_critic(0).net().params(), sac.critic(0).net().params(), 0.005f);
+      }, 0.3);
+      int64_t t = 0;
+      const double t_all = seconds_per_call([&] { sac.update(b.view, nullptr, t++); }, 0.5);
+      std::printf("%d-%d, obs/act %d/%d: target %.3f ms, critic fwd+bwd %.3f ms, actor fwd+bwd %.3f ms, "
+                  "3 x Adam %.3f ms, 2 x soft update %.3f ms; sum %.3f ms, whole update %.3f ms\n",
+                  width, width, d[0], d[1], t_target * 1e3, t_critic * 1e3, t_actor * 1e3, 3 * t_adam * 1e3, 2 * t_soft * 1e3,
+                  (t_target + t_critic + t_actor + 3 * t_adam + 2 * t_soft) * 1e3, t_all * 1e3);
+    }
   }
 }
 

@@ -11,7 +11,7 @@ QFunction::QFunction(int obs_dim, int act_dim, std::vector<int> hidden)
 
 void QFunction::concatenate(ConstMatMap obs, ConstMatMap act, Tensor& input) const {
   if (obs.rows() != obs_dim_ || act.rows() != act_dim_ || obs.cols() != act.cols())
-    throw std::invalid_argument("QFunction::forward: obs/act shapes");
+    throw std::invalid_argument("QFunction: obs/act shapes (rows must be obs_dim and act_dim, columns equal)");
   const int od = obs_dim_, ad = act_dim_, n = static_cast<int>(obs.cols());
   input.resize(od + ad, n);
   // Column by column: with a few rows each, Eigen's block assignment copies them one float at a time.

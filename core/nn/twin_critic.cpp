@@ -6,7 +6,7 @@
 namespace siglab::nn {
 
 namespace {
-// The columns Eigen's matrix-product kernel takes at once (its nr for float); see action_grad.
+// The columns Eigen's matrix-product kernel takes at once (its nr for float); see min_grad_own_columns.
 constexpr std::size_t kEigenPanel = 4;
 }  // namespace
 
